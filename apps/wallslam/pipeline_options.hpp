@@ -1,0 +1,31 @@
+#pragma once
+// Command-line options shared by the commands that load a pipeline (run,
+// batch): --set, --var, and loading + validation with the plugin registry.
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+#include "wallslam/pipeline.hpp"
+#include "wallslam/registry.hpp"
+
+namespace wallslam::app {
+
+struct PipelineOptions {
+  std::string file;
+  std::vector<std::string> sets;  // "node.key=value"
+  std::vector<std::string> vars;  // "NAME=value"
+
+  void add_to(CLI::App& cmd);
+  core::Variables variables() const;  // throws InputError for a bad --var
+  std::vector<core::Override> overrides() const;
+  // Loads and validates; prints notes (dropped parameters) to stderr.
+  core::PipelinePlan load(const core::Registry& registry) const;
+};
+
+// The registry with every plugin from the default locations; load problems
+// are printed as warnings.
+core::Registry load_registry();
+
+}  // namespace wallslam::app

@@ -1,0 +1,39 @@
+# libwallslam_core: the plugin API, registry, pipeline, bus, geometry, map and
+# evaluation code every plugin and the CLI share. MRPT-free, so third-party
+# plugins need only LCM, Eigen and yaml-cpp.
+file(GLOB WALLSLAM_MESSAGES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/msgs/*.lcm")
+wallslam_lcm_gen(wallslam_msgs
+  OUTPUT_DIR "${CMAKE_BINARY_DIR}/generated"
+  MESSAGES ${WALLSLAM_MESSAGES})
+add_library(wallslam::msgs ALIAS wallslam_msgs)
+
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+add_library(wallslam_core SHARED ${CORE_SOURCES})
+add_library(wallslam::core ALIAS wallslam_core)
+set_target_properties(wallslam_core PROPERTIES EXPORT_NAME core OUTPUT_NAME wallslam_core
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(wallslam_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(wallslam_core
+  PUBLIC wallslam_msgs Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
+target_compile_definitions(wallslam_core PRIVATE
+  WALLSLAM_PLUGIN_RELDIR="../${WALLSLAM_PLUGIN_INSTALL_DIR}")
+
+install(TARGETS wallslam_core wallslam_msgs EXPORT wallslamTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/wallslam DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY "${CMAKE_BINARY_DIR}/generated/wallslam_msgs" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${WALLSLAM_MESSAGES} DESTINATION "${CMAKE_INSTALL_DATADIR}/wallslam/msgs")
+
+# libwallslam_mrpt: MRPT at the I/O edge (rawlogs, conversions).
+file(GLOB MRPT_IO_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src_mrpt/*.cpp")
+add_library(wallslam_mrpt SHARED ${MRPT_IO_SOURCES})
+add_library(wallslam::mrpt ALIAS wallslam_mrpt)
+set_target_properties(wallslam_mrpt PROPERTIES EXPORT_NAME mrpt
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+find_package(ZLIB REQUIRED)
+target_link_libraries(wallslam_mrpt PUBLIC wallslam_core mrpt::obs PRIVATE ZLIB::ZLIB)
+install(TARGETS wallslam_mrpt EXPORT wallslamTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

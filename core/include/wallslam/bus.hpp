@@ -1,0 +1,77 @@
+#pragma once
+// The message bus: one LCM instance per process.
+//
+// memq:// (the default) is one process, one thread: published messages are
+// queued and delivered by drain(), which the runner calls after every source
+// step, so a run is deterministic. udpm:// and tcpq:// carry the same channels
+// between processes (see runner.hpp for how a split run is coordinated).
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "wallslam/messages.hpp"
+
+typedef struct _lcm_t lcm_t;
+
+namespace wallslam::core {
+
+class LcmLogWriter;
+struct BusSubscriber;
+
+class Bus {
+ public:
+  using Handler = std::function<void(const uint8_t* data, std::size_t size)>;
+  using AnyHandler =
+      std::function<void(const std::string& channel, const uint8_t* data, std::size_t size)>;
+
+  // Throws InputError (naming `origin`) when LCM rejects the URL.
+  Bus(const std::string& url, const std::string& origin = "transport");
+  ~Bus();
+  Bus(const Bus&) = delete;
+  Bus& operator=(const Bus&) = delete;
+
+  const std::string& url() const { return url_; }
+  bool in_process() const { return in_process_; }
+
+  void publish(const std::string& channel, const void* data, std::size_t size);
+
+  template <class Msg>
+  void publish_message(const std::string& channel, const Msg& msg) {
+    check_array_counts(msg);
+    const int size = msg.getEncodedSize();
+    buffer_.resize(static_cast<std::size_t>(size));
+    msg.encode(buffer_.data(), 0, size);
+    publish(channel, buffer_.data(), buffer_.size());
+  }
+
+  // Exact channel name.
+  void subscribe(const std::string& channel, Handler handler);
+  // Every channel (recording, bridging).
+  void subscribe_all(AnyHandler handler);
+
+  // Delivers queued messages until none is left; returns how many.
+  std::size_t drain();
+  // Waits up to timeout_ms for one message and delivers it; false on timeout.
+  bool handle(int timeout_ms);
+
+  // Writes every message to an LCM event log; `stamp` gives each event's time.
+  void record(const std::string& path, std::function<int64_t()> stamp);
+
+  uint64_t messages_published() const { return published_; }
+  uint64_t messages_delivered() const { return delivered_; }
+
+ private:
+  std::string url_;
+  bool in_process_ = true;
+  lcm_t* lcm_ = nullptr;
+  std::vector<std::unique_ptr<BusSubscriber>> subscribers_;
+  std::vector<uint8_t> buffer_;
+  std::unique_ptr<LcmLogWriter> recorder_;
+  uint64_t published_ = 0;
+  uint64_t delivered_ = 0;
+};
+
+}  // namespace wallslam::core

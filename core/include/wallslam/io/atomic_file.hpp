@@ -1,0 +1,28 @@
+#pragma once
+// Output files appear whole or not at all: written to a temporary file in the
+// same folder, then renamed over the target.
+
+#include <filesystem>
+#include <string>
+
+namespace wallslam::core::io {
+
+void write_file_atomic(const std::filesystem::path& path, const std::string& content);
+
+// A temporary file to write (with any API that takes a path), then commit()
+// renames it into place. Without commit() the temporary is removed.
+class AtomicOutput {
+ public:
+  explicit AtomicOutput(std::filesystem::path target);
+  ~AtomicOutput();
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+  const std::filesystem::path& temp_path() const { return temp_; }
+  void commit();
+
+ private:
+  std::filesystem::path target_, temp_;
+  bool committed_ = false;
+};
+
+}  // namespace wallslam::core::io

@@ -1,0 +1,55 @@
+#pragma once
+// Executes a validated pipeline.
+//
+// One process (memq://): nodes are created in pipeline order; then, until
+// every source is exhausted, the source with the earliest next emission is
+// stepped and the bus drained, so every message is handled before the next
+// source step. At the end each node's finish() runs (and the bus is drained
+// after each), then metrics.json is written.
+//
+// Split runs (udpm://, tcpq://, `--only`): each process runs its subset of
+// nodes. Processes announce themselves (READY) on the control channel; the
+// process that runs the sources waits until every node of the pipeline is
+// accounted for, then steps its sources in lockstep: after each step it sends
+// SYNC and waits for every peer's ACK, which peers send after handling all
+// that came before. That keeps the message order of a one-process run when
+// the sources sit on one side of the split. At the end it sends EOS.
+
+#include <atomic>
+#include <filesystem>
+#include <set>
+#include <string>
+
+#include "wallslam/pipeline.hpp"
+
+namespace wallslam::core {
+
+struct RunOptions {
+  std::set<std::string> only;          // empty: every node
+  std::string transport;               // overrides the pipeline's, if set
+  std::filesystem::path output_dir;    // overrides the pipeline's, if set
+  std::string record_path;             // LCM event log of every channel, if set
+  bool write_metrics = true;
+  bool timing_in_metrics = true;       // false: metrics.json is reproducible byte for byte
+  double peer_timeout_s = 30;          // split runs: how long to wait for peers
+  bool progress = false;               // print progress to stderr
+};
+
+struct RunReport {
+  std::filesystem::path output_dir;
+  int64_t first_utime = 0;
+  int64_t last_utime = 0;
+  double wall_seconds = 0;
+  double real_time_factor = 0;
+  uint64_t source_steps = 0;
+  bool interrupted = false;
+  int64_t total_faults = 0;
+};
+
+// Set by SIGINT/SIGTERM; the runner stops stepping sources and finishes.
+std::atomic<bool>& interrupt_flag();
+void install_interrupt_handlers();
+
+RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options);
+
+}  // namespace wallslam::core

@@ -1,0 +1,115 @@
+#include "wallslam/bus.hpp"
+
+#include <lcm/lcm.h>
+
+#include <cstring>
+#include <stdexcept>
+
+#include "wallslam/error.hpp"
+
+namespace wallslam::core {
+
+void throw_count_mismatch(const char* type, const char* field) {
+  throw std::logic_error(std::string(type) + ": length field of '" + field +
+                         "' does not match its contents");
+}
+
+// Writes LCM event logs (the format lcm-logger writes and lcm-logplayer reads).
+class LcmLogWriter {
+ public:
+  LcmLogWriter(const std::string& path, std::function<int64_t()> stamp)
+      : log_(lcm_eventlog_create(path.c_str(), "w")), stamp_(std::move(stamp)) {
+    if (!log_) throw InputError(SourceLocation{path}, "cannot create LCM log file");
+  }
+  ~LcmLogWriter() {
+    if (log_) lcm_eventlog_destroy(log_);
+  }
+  void write(const std::string& channel, const uint8_t* data, std::size_t size) {
+    lcm_eventlog_event_t ev{};
+    ev.eventnum = next_++;
+    ev.timestamp = stamp_();
+    ev.channellen = static_cast<int32_t>(channel.size());
+    ev.datalen = static_cast<int32_t>(size);
+    ev.channel = const_cast<char*>(channel.c_str());
+    ev.data = const_cast<uint8_t*>(data);
+    lcm_eventlog_write_event(log_, &ev);
+  }
+
+ private:
+  lcm_eventlog_t* log_;
+  std::function<int64_t()> stamp_;
+  int64_t next_ = 0;
+};
+
+struct BusSubscriber {
+  Bus::Handler handler;
+  Bus::AnyHandler any;
+};
+
+static void lcm_dispatch(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
+  auto* sub = static_cast<BusSubscriber*>(user);
+  const auto* data = static_cast<const uint8_t*>(rbuf->data);
+  if (sub->handler) sub->handler(data, rbuf->data_size);
+  if (sub->any) sub->any(channel, data, rbuf->data_size);
+}
+
+Bus::Bus(const std::string& url, const std::string& origin) : url_(url) {
+  in_process_ = url.rfind("memq://", 0) == 0;
+  if (!(in_process_ || url.rfind("udpm://", 0) == 0 || url.rfind("tcpq://", 0) == 0))
+    throw InputError(SourceLocation{origin},
+                     "unsupported transport '" + url + "': expected memq://, udpm://... or tcpq://...");
+  lcm_ = lcm_create(url.c_str());
+  if (!lcm_)
+    throw InputError(SourceLocation{origin}, "LCM could not open transport '" + url +
+                                                 "' (for udpm on one machine use ?ttl=0 and "
+                                                 "make sure the loopback has a multicast route)");
+}
+
+Bus::~Bus() {
+  if (lcm_) lcm_destroy(lcm_);
+}
+
+void Bus::publish(const std::string& channel, const void* data, std::size_t size) {
+  if (lcm_publish(lcm_, channel.c_str(), data, static_cast<unsigned>(size)) != 0)
+    throw std::runtime_error("LCM failed to publish on " + channel + " (" + url_ + ")");
+  ++published_;
+}
+
+void Bus::subscribe(const std::string& channel, Handler handler) {
+  auto sub = std::make_unique<BusSubscriber>(BusSubscriber{std::move(handler), nullptr});
+  // LCM takes a regular expression; channel names are plain words here.
+  lcm_subscribe(lcm_, channel.c_str(), lcm_dispatch, sub.get());
+  subscribers_.push_back(std::move(sub));
+}
+
+void Bus::subscribe_all(AnyHandler handler) {
+  auto sub = std::make_unique<BusSubscriber>(BusSubscriber{nullptr, std::move(handler)});
+  lcm_subscribe(lcm_, ".*", lcm_dispatch, sub.get());
+  subscribers_.push_back(std::move(sub));
+}
+
+std::size_t Bus::drain() {
+  std::size_t n = 0;
+  // Over a network transport, wait a moment of quiet so that messages this
+  // process just sent itself have arrived.
+  const int quiet_ms = in_process_ ? 0 : 2;
+  while (lcm_handle_timeout(lcm_, quiet_ms) > 0) ++n;
+  delivered_ += n;
+  return n;
+}
+
+bool Bus::handle(int timeout_ms) {
+  const bool got = lcm_handle_timeout(lcm_, timeout_ms) > 0;
+  if (got) ++delivered_;
+  return got;
+}
+
+void Bus::record(const std::string& path, std::function<int64_t()> stamp) {
+  recorder_ = std::make_unique<LcmLogWriter>(path, std::move(stamp));
+  LcmLogWriter* rec = recorder_.get();
+  subscribe_all([rec](const std::string& channel, const uint8_t* data, std::size_t size) {
+    rec->write(channel, data, size);
+  });
+}
+
+}  // namespace wallslam::core

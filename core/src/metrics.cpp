@@ -1,0 +1,73 @@
+#include "wallslam/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <numeric>
+
+namespace wallslam::core {
+
+static bool g_quiet = false;  // set once by the CLI before a run
+
+void NodeMetrics::set_quiet(bool quiet) { g_quiet = quiet; }
+
+int64_t NodeMetrics::counter(const std::string& name) const {
+  auto it = counters_.find(name);
+  return it == counters_.end() ? 0 : it->second;
+}
+
+int64_t NodeMetrics::faults(const std::string& kind) const {
+  auto it = faults_.find(kind);
+  return it == faults_.end() ? 0 : it->second;
+}
+
+void NodeMetrics::fault(const std::string& kind, const std::string& message) {
+  const int64_t n = ++faults_[kind];
+  // First three, then every power of ten: visible without flooding.
+  const bool power_of_ten = n >= 10 && std::pow(10.0, std::floor(std::log10(double(n)))) == double(n);
+  if (!g_quiet && (n <= 3 || power_of_ten)) {
+    std::cerr << "wallslam: warning: [" << node_ << "] " << message;
+    if (n > 1) std::cerr << " (" << kind << " x" << n << ")";
+    std::cerr << "\n";
+  }
+}
+
+double NodeMetrics::total_stage_seconds() const {
+  return std::accumulate(stage_seconds_.begin(), stage_seconds_.end(), 0.0);
+}
+
+nlohmann::ordered_json NodeMetrics::to_json() const {
+  nlohmann::ordered_json j;
+  j["counters"] = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : counters_) j["counters"][k] = v;
+  j["values"] = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : values_) j["values"][k] = v;
+  j["faults"] = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : faults_) j["faults"][k] = v;
+  return j;
+}
+
+nlohmann::ordered_json NodeMetrics::timing_json() const {
+  const TimingSummary t = summarize_times(stage_seconds_);
+  nlohmann::ordered_json j;
+  j["calls"] = t.calls;
+  j["total_s"] = t.total;
+  j["median_us"] = t.median * 1e6;
+  j["p99_us"] = t.p99 * 1e6;
+  j["max_us"] = t.max * 1e6;
+  return j;
+}
+
+TimingSummary summarize_times(std::vector<float> seconds) {
+  TimingSummary t;
+  t.calls = seconds.size();
+  if (seconds.empty()) return t;
+  t.total = std::accumulate(seconds.begin(), seconds.end(), 0.0);
+  std::sort(seconds.begin(), seconds.end());
+  t.median = seconds[seconds.size() / 2];
+  t.p99 = seconds[std::min(seconds.size() - 1, static_cast<std::size_t>(0.99 * seconds.size()))];
+  t.max = seconds.back();
+  return t;
+}
+
+}  // namespace wallslam::core

@@ -1,0 +1,354 @@
+#include "wallslam/runner.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "wallslam/clock.hpp"
+#include "wallslam/io/atomic_file.hpp"
+#include "wallslam/random.hpp"
+#include "wallslam/strings.hpp"
+
+namespace wallslam::core {
+
+namespace fs = std::filesystem;
+
+std::atomic<bool>& interrupt_flag() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+
+extern "C" void wallslam_on_signal(int) { interrupt_flag().store(true); }
+
+void install_interrupt_handlers() {
+  std::signal(SIGINT, wallslam_on_signal);
+  std::signal(SIGTERM, wallslam_on_signal);
+}
+
+namespace {
+
+const char* kControlChannel = "WALLSLAM_CONTROL";
+
+struct Instance {
+  const NodePlan* plan;
+  std::unique_ptr<NodeMetrics> metrics;
+  std::unique_ptr<NodeContext> context;
+  std::unique_ptr<Node> node;
+  SourceNode* source = nullptr;
+};
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Keeps the processes of a split run in step (see runner.hpp).
+class SplitCoordinator {
+ public:
+  SplitCoordinator(Bus& bus, const PipelinePlan& plan, const std::vector<Instance>& local,
+                   double timeout_s)
+      : bus_(bus), timeout_s_(timeout_s) {
+    pid_ = static_cast<int64_t>(mix_seed(static_cast<uint64_t>(getpid()) ^
+                                         static_cast<uint64_t>(Clock::now().time_since_epoch().count())) >>
+                                1);
+    for (const auto& i : local) {
+      local_names_.push_back(i.plan->name);
+      if (i.source) local_sources_.push_back(i.plan->name);
+    }
+    for (const auto& n : plan.nodes) {
+      bool here = false;
+      for (const auto& l : local_names_) here = here || l == n.name;
+      if (!here) {
+        remote_.insert(n.name);
+        if (n.plugin->spec.kind == PluginKind::Source) remote_sources_.insert(n.name);
+      }
+    }
+    bus_.subscribe(kControlChannel, [this](const uint8_t* d, std::size_t n) { on_control(d, n); });
+  }
+
+  bool driver() const { return !local_sources_.empty(); }
+
+  // Driver: wait until every remote node has announced itself.
+  void wait_for_peers() {
+    const auto t0 = Clock::now();
+    while (!remote_covered()) {
+      if (interrupt_flag()) throw std::runtime_error("interrupted while waiting for peers");
+      if (seconds_since(t0) > timeout_s_)
+        throw std::runtime_error("timed out after " + std::to_string(int(timeout_s_)) +
+                                 " s waiting for nodes " + missing_remote() +
+                                 " (start them with `wallslam run PIPELINE --only ...` on the same transport)");
+      bus_.handle(50);
+    }
+    send(msgs::control_t::KIND_START, 0, {});
+  }
+
+  // Peer: announce until the driver starts, then handle messages until every
+  // remote source has ended.
+  void serve() {
+    auto last_announce = Clock::now() - std::chrono::seconds(1);
+    auto last_message = Clock::now();
+    while (!(started_ && ended_sources_ >= remote_sources_.size())) {
+      if (interrupt_flag()) return;
+      if (!started_ && seconds_since(last_announce) > 0.2) {
+        send(msgs::control_t::KIND_READY, 0, local_names_);
+        last_announce = Clock::now();
+      }
+      if (bus_.handle(started_ ? 1 : 50)) {
+        last_message = Clock::now();
+        continue;
+      }
+      // Quiet for a moment: everything before the SYNC, including what this
+      // process sent itself in reaction, has been handled.
+      if (pending_ack_ >= 0) {
+        send(msgs::control_t::KIND_ACK, pending_ack_, {});
+        pending_ack_ = -1;
+      }
+      if (seconds_since(last_message) > timeout_s_)
+        throw std::runtime_error("no message from the source process for " +
+                                 std::to_string(int(timeout_s_)) + " s");
+    }
+  }
+
+  // Driver: after a step, wait until every peer (and this process) has
+  // handled it.
+  void sync() {
+    const int64_t seq = ++seq_;
+    send(msgs::control_t::KIND_SYNC, seq, {});
+    const auto t0 = Clock::now();
+    while (!(own_sync_seen_ >= seq && all_acked(seq))) {
+      if (seconds_since(t0) > timeout_s_)
+        throw std::runtime_error("a peer process stopped answering (no ACK for " +
+                                 std::to_string(int(timeout_s_)) + " s)");
+      bus_.handle(5);
+    }
+  }
+
+  void end_of_stream() {
+    send(msgs::control_t::KIND_EOS, seq_ + 1, local_sources_);
+    bus_.drain();
+  }
+
+ private:
+  void send(int8_t kind, int64_t seq, const std::vector<std::string>& names) {
+    msgs::control_t m{};
+    m.utime = 0;
+    m.kind = kind;
+    m.process_id = pid_;
+    m.seq = seq;
+    m.names = names;
+    m.nnames = static_cast<int32_t>(names.size());
+    bus_.publish_message(kControlChannel, m);
+  }
+
+  void on_control(const uint8_t* data, std::size_t size) {
+    msgs::control_t m;
+    if (m.decode(data, 0, static_cast<int>(size)) < 0) return;
+    if (m.process_id == pid_) {
+      if (m.kind == msgs::control_t::KIND_SYNC) own_sync_seen_ = m.seq;
+      return;
+    }
+    switch (m.kind) {
+      case msgs::control_t::KIND_READY:
+        if (!peers_.count(m.process_id)) peers_[m.process_id] = 0;
+        for (const auto& n : m.names) announced_.insert(n);
+        break;
+      case msgs::control_t::KIND_START: started_ = true; break;
+      case msgs::control_t::KIND_SYNC: pending_ack_ = m.seq; break;
+      case msgs::control_t::KIND_ACK:
+        if (peers_.count(m.process_id)) peers_[m.process_id] = m.seq;
+        break;
+      case msgs::control_t::KIND_EOS: ended_sources_ += m.names.size(); break;
+      default: break;
+    }
+  }
+
+  bool remote_covered() const {
+    for (const auto& n : remote_)
+      if (!announced_.count(n)) return false;
+    return true;
+  }
+  std::string missing_remote() const {
+    std::vector<std::string> missing;
+    for (const auto& n : remote_)
+      if (!announced_.count(n)) missing.push_back(n);
+    return join(missing, ", ");
+  }
+  bool all_acked(int64_t seq) const {
+    for (const auto& [pid, acked] : peers_)
+      if (acked < seq) return false;
+    return true;
+  }
+
+  Bus& bus_;
+  double timeout_s_;
+  int64_t pid_ = 0;
+  std::vector<std::string> local_names_, local_sources_;
+  std::set<std::string> remote_, remote_sources_, announced_;
+  std::map<int64_t, int64_t> peers_;  // process -> last ACKed seq
+  int64_t seq_ = 0, own_sync_seen_ = 0, pending_ack_ = -1;
+  bool started_ = false;
+  std::size_t ended_sources_ = 0;
+};
+
+SourceNode* earliest_source(const std::vector<Instance>& nodes, int64_t* when) {
+  SourceNode* best = nullptr;
+  for (const auto& i : nodes) {
+    if (!i.source) continue;
+    const auto t = i.source->next_utime();
+    if (t && (!best || *t < *when)) {
+      best = i.source;
+      *when = *t;
+    }
+  }
+  return best;
+}
+
+void print_progress(int64_t first, int64_t now, uint64_t steps, Clock::time_point t0) {
+  const double sim = utime_to_seconds(now - first);
+  std::cerr << "\r  sim " << std::fixed << std::setprecision(1) << sim << " s, " << steps
+            << " steps, " << std::setprecision(0) << sim / std::max(1e-9, seconds_since(t0))
+            << "x real time   " << std::flush;
+}
+
+void write_metrics(const fs::path& file, const PipelinePlan& plan, const std::vector<Instance>& nodes,
+                   const RunReport& report, bool with_timing, const std::string& error) {
+  nlohmann::ordered_json j;
+  j["pipeline"] = plan.config.file.filename().string();
+  j["seed"] = plan.config.seed;
+  j["source_steps"] = report.source_steps;
+  j["sim_duration_s"] = utime_to_seconds(report.last_utime - report.first_utime);
+  j["interrupted"] = report.interrupted;
+  if (!error.empty()) j["error"] = error;
+  j["faults_total"] = report.total_faults;
+  nlohmann::ordered_json faults = nlohmann::ordered_json::object();
+  for (const auto& i : nodes)
+    for (const auto& [kind, n] : i.metrics->fault_counts()) faults[i.plan->name + "." + kind] = n;
+  j["faults"] = faults;
+  nlohmann::ordered_json per_node = nlohmann::ordered_json::object();
+  for (const auto& i : nodes) {
+    nlohmann::ordered_json n = i.metrics->to_json();
+    n["plugin"] = i.plan->plugin->spec.name;
+    per_node[i.plan->name] = n;
+  }
+  j["nodes"] = per_node;
+  if (with_timing) {
+    j["real_time_factor"] = report.real_time_factor;
+    nlohmann::ordered_json t;
+    t["wall_s"] = report.wall_seconds;
+    for (const auto& i : nodes) t["stages"][i.plan->name] = i.metrics->timing_json();
+    j["timing"] = t;
+  }
+  io::write_file_atomic(file, j.dump(2) + "\n");
+}
+
+}  // namespace
+
+RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
+  RunReport report;
+  const std::string transport = options.transport.empty() ? plan.config.transport : options.transport;
+  report.output_dir = options.output_dir.empty() ? fs::path(plan.config.output_dir) : options.output_dir;
+  fs::create_directories(report.output_dir);
+
+  Bus bus(transport, plan.config.file.string() + ": transport");
+  int64_t now_utime = 0;
+  if (!options.record_path.empty()) bus.record(options.record_path, [&] { return now_utime; });
+
+  std::vector<Instance> nodes;
+  for (const auto& np : plan.nodes) {
+    if (!options.only.empty() && !options.only.count(np.name)) continue;
+    Instance inst;
+    inst.plan = &np;
+    inst.metrics = std::make_unique<NodeMetrics>(np.name);
+    inst.context = std::make_unique<NodeContext>(
+        np.name, np.plugin->spec, np.params, np.wiring, bus, plan.robot,
+        derive_seed(plan.config.seed, np.name.c_str()), report.output_dir, *inst.metrics);
+    inst.node = np.plugin->factory(*inst.context);
+    inst.source = dynamic_cast<SourceNode*>(inst.node.get());
+    nodes.push_back(std::move(inst));
+  }
+
+  std::unique_ptr<SplitCoordinator> split;
+  const bool partial = nodes.size() < plan.nodes.size();
+  if (partial) {
+    if (bus.in_process())
+      throw InputError(SourceLocation{"command line", 0, 0, "--only"},
+                       "running part of a pipeline needs a network transport (udpm:// or tcpq://), "
+                       "not " + transport);
+    split = std::make_unique<SplitCoordinator>(bus, plan, nodes, options.peer_timeout_s);
+  }
+
+  const auto t0 = Clock::now();
+  std::exception_ptr failure;
+  if (split && !split->driver()) {
+    split->serve();
+  } else {
+    if (split) split->wait_for_peers();
+    bus.drain();
+    int64_t when = 0;
+    try {
+    while (!interrupt_flag()) {
+      SourceNode* src = earliest_source(nodes, &when);
+      if (!src) break;
+      if (report.source_steps == 0) report.first_utime = when;
+      now_utime = when;
+      report.last_utime = std::max(report.last_utime, when);
+      for (auto& i : nodes)
+        if (i.source == src) {
+          ScopedStageTimer timer(*i.metrics);
+          src->step();
+        }
+      if (split) split->sync();
+      else bus.drain();
+      ++report.source_steps;
+      if (options.progress && report.source_steps % 2000 == 0)
+        print_progress(report.first_utime, now_utime, report.source_steps, t0);
+    }
+    } catch (const InputError&) {
+      // Bad input in the middle of a run: keep what was produced so far.
+      failure = std::current_exception();
+    }
+  }
+  report.interrupted = interrupt_flag();
+
+  // Sinks flush here; a node's last messages reach the nodes after it.
+  for (auto& i : nodes) {
+    i.node->finish();
+    bus.drain();
+  }
+  if (split && split->driver()) {
+    split->sync();
+    split->end_of_stream();
+  }
+  report.wall_seconds = seconds_since(t0);
+  if (options.progress) std::cerr << "\n";
+  report.real_time_factor = utime_to_seconds(report.last_utime - report.first_utime) /
+                            std::max(1e-9, report.wall_seconds);
+  for (const auto& i : nodes)
+    for (const auto& [kind, n] : i.metrics->fault_counts()) report.total_faults += n;
+  if (options.write_metrics) {
+    // Each process of a split run writes its own file.
+    std::vector<std::string> names(options.only.begin(), options.only.end());
+    const std::string file = names.empty() ? "metrics.json" : "metrics." + join(names, "+") + ".json";
+    std::string error;
+    if (failure) {
+      try {
+        std::rethrow_exception(failure);
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+    }
+    write_metrics(report.output_dir / file, plan, nodes, report, options.timing_in_metrics, error);
+  }
+  if (failure) std::rethrow_exception(failure);
+  return report;
+}
+
+}  // namespace wallslam::core

@@ -1,0 +1,8 @@
+# Every plugin is its own shared module (see cmake/WallslamPlugin.cmake).
+file(GLOB PLUGIN_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/*/*")
+foreach(dir IN LISTS PLUGIN_DIRS)
+  if(IS_DIRECTORY "${dir}" AND EXISTS "${dir}/CMakeLists.txt")
+    add_subdirectory("${dir}")
+  endif()
+endforeach()

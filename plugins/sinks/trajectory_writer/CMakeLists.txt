@@ -1,0 +1,1 @@
+add_wallslam_plugin(trajectory_writer SOURCES trajectory_writer.cpp)

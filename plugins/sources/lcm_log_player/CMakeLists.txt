@@ -1,0 +1,1 @@
+add_wallslam_plugin(lcm_log_player SOURCES lcm_log_player.cpp)

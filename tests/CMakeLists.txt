@@ -1,0 +1,50 @@
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+include(GoogleTest)
+
+# Where tests find the source tree (share/ data, the read-only datasets next
+# to the project) and the built CLI.
+set(TEST_DEFINITIONS
+  WALLSLAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  WALLSLAM_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  WALLSLAM_CLI="$<TARGET_FILE:wallslam>")
+
+add_library(wallslam_test_support STATIC support/test_support.cpp)
+target_include_directories(wallslam_test_support PUBLIC support)
+target_link_libraries(wallslam_test_support PUBLIC wallslam::core GTest::gtest)
+target_compile_definitions(wallslam_test_support PUBLIC ${TEST_DEFINITIONS})
+
+file(GLOB UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
+add_executable(wallslam_unit_tests ${UNIT_TESTS})
+target_link_libraries(wallslam_unit_tests PRIVATE wallslam_test_support wallslam::mrpt
+  GTest::gtest_main GTest::gmock yaml-cpp)
+add_dependencies(wallslam_unit_tests wallslam)
+gtest_discover_tests(wallslam_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+file(GLOB INTEGRATION_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp")
+add_executable(wallslam_integration_tests ${INTEGRATION_TESTS})
+target_link_libraries(wallslam_integration_tests PRIVATE wallslam_test_support wallslam::mrpt
+  GTest::gtest_main)
+add_dependencies(wallslam_integration_tests wallslam)
+gtest_discover_tests(wallslam_integration_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 600 LABELS integration)
+
+# A plugin built outside the tree against the installed package.
+add_test(NAME out_of_tree_plugin
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+    -DBINARY_DIR=${CMAKE_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_BINARY_DIR}/out_of_tree_test
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin/run_test.cmake)
+set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600 LABELS integration)
+
+file(GLOB BENCHMARKS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp")
+foreach(src IN LISTS BENCHMARKS)
+  get_filename_component(name "${src}" NAME_WE)
+  add_executable(${name} "${src}")
+  target_link_libraries(${name} PRIVATE wallslam_test_support benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE ${TEST_DEFINITIONS})
+  # Benchmarks run in full by hand; the suite only checks they start and finish.
+  add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.001 --benchmark_filter=.)
+  set_tests_properties(${name}_smoke PROPERTIES TIMEOUT 300 LABELS bench)
+endforeach()

@@ -1,0 +1,117 @@
+#include <gtest/gtest.h>
+
+#include "fake_plugins.hpp"
+#include "test_support.hpp"
+#include "wallslam/bus.hpp"
+#include "wallslam/clock.hpp"
+#include "wallslam/runner.hpp"
+
+using namespace wallslam::core;
+using wallslam::test::Recorder;
+using wallslam::test::TempDir;
+
+TEST(Bus, MemqDeliversInPublishOrderOnlyWhenDrained) {
+  Bus bus("memq://");
+  EXPECT_TRUE(bus.in_process());
+  std::vector<int> got;
+  bus.subscribe("A", [&](const uint8_t* d, std::size_t) { got.push_back(d[0]); });
+  bus.subscribe("B", [&](const uint8_t* d, std::size_t) { got.push_back(100 + d[0]); });
+  for (uint8_t i = 0; i < 5; ++i) {
+    bus.publish(i % 2 ? "A" : "B", &i, 1);
+  }
+  EXPECT_TRUE(got.empty());
+  EXPECT_EQ(bus.drain(), 5u);
+  EXPECT_EQ(got, (std::vector<int>{100, 1, 102, 3, 104}));
+}
+
+TEST(Bus, MessagesPublishedWhileDrainingAreDeliveredInTheSameDrain) {
+  Bus bus("memq://");
+  std::vector<std::string> got;
+  bus.subscribe("A", [&](const uint8_t*, std::size_t) {
+    got.push_back("A");
+    uint8_t x = 0;
+    bus.publish("B", &x, 1);
+  });
+  bus.subscribe("B", [&](const uint8_t*, std::size_t) { got.push_back("B"); });
+  uint8_t x = 0;
+  bus.publish("A", &x, 1);
+  bus.publish("A", &x, 1);
+  bus.drain();
+  EXPECT_EQ(got, (std::vector<std::string>{"A", "A", "B", "B"}));
+}
+
+TEST(Bus, TypedRoundTripAndCountCheck) {
+  Bus bus("memq://");
+  msgs::laser_scan_t got{};
+  bus.subscribe("SCAN", [&](const uint8_t* d, std::size_t n) { ASSERT_GE(got.decode(d, 0, int(n)), 0); });
+  msgs::laser_scan_t m{};
+  m.utime = 42;
+  m.ranges = {1.f, 2.f, 3.f};
+  m.nranges = 3;
+  bus.publish_message("SCAN", m);
+  bus.drain();
+  EXPECT_EQ(got.utime, 42);
+  EXPECT_EQ(got.ranges, m.ranges);
+  m.nranges = 4;  // lies about its length
+  EXPECT_THROW(bus.publish_message("SCAN", m), std::logic_error);
+}
+
+TEST(Bus, BadTransportIsAnInputError) {
+  EXPECT_THROW(Bus("carrier-pigeon://"), InputError);
+}
+
+namespace {
+
+PipelinePlan fake_plan(const std::filesystem::path& out) {
+  static Registry registry = wallslam::test::fake_registry();
+  wallslam::test::write_file(out / "p.yaml", R"(nodes:
+  - { name: source, plugin: counting_source, params: { count: 3 }, publishes: { scan: SCAN } }
+  - { name: relay, plugin: relay, subscribes: { scan: SCAN }, publishes: { pose: POSE } }
+  - { name: sink, plugin: recorder, subscribes: { pose: POSE, scan: SCAN } }
+)");
+  return validate_pipeline(load_pipeline(out / "p.yaml", Variables()), registry);
+}
+
+}  // namespace
+
+TEST(Runner, MemqRunHandlesEveryCascadeBeforeTheNextSourceStep) {
+  TempDir dir("runner_order");
+  Recorder::log().clear();
+  RunOptions options;
+  options.output_dir = dir.path();
+  const RunReport report = run_pipeline(fake_plan(dir.path()), options);
+  EXPECT_EQ(report.source_steps, 3u);
+  // The sink subscribed to SCAN after the relay did, but a scan's poses are
+  // queued behind it, so each scan shows up before its own poses.
+  EXPECT_EQ(Recorder::log(),
+            (std::vector<std::string>{"scan 0", "pose 0.0", "pose 0.1", "scan 1", "pose 1.0", "pose 1.1",
+                                      "scan 2", "pose 2.0", "pose 2.1", "finish"}));
+  EXPECT_TRUE(std::filesystem::exists(dir / "metrics.json"));
+  EXPECT_DOUBLE_EQ(utime_to_seconds(report.last_utime - report.first_utime), 0.2);
+}
+
+TEST(Runner, SameInputSameLogAndMetricsWithoutTiming) {
+  TempDir dir("runner_determinism");
+  RunOptions options;
+  options.timing_in_metrics = false;
+  std::vector<std::string> logs[2];
+  std::string metrics[2];
+  for (int i = 0; i < 2; ++i) {
+    Recorder::log().clear();
+    options.output_dir = dir / ("run" + std::to_string(i));
+    run_pipeline(fake_plan(dir.path()), options);
+    logs[i] = Recorder::log();
+    metrics[i] = wallslam::test::read_file(options.output_dir / "metrics.json");
+  }
+  EXPECT_EQ(logs[0], logs[1]);
+  EXPECT_EQ(metrics[0], metrics[1]);
+  EXPECT_EQ(metrics[0].find("timing"), std::string::npos);
+}
+
+TEST(Runner, OnlyNeedsANetworkTransport) {
+  TempDir dir("runner_only");
+  RunOptions options;
+  options.output_dir = dir.path();
+  options.only = {"sink"};
+  EXPECT_THROW(run_pipeline(fake_plan(dir.path()), options), InputError);
+}

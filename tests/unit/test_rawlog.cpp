@@ -1,0 +1,126 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "test_support.hpp"
+#include "wallslam/error.hpp"
+#include "wallslam/io/rawlog.hpp"
+
+using namespace wallslam::core;
+using wallslam::test::TempDir;
+
+namespace {
+
+std::map<std::string, int> count_kinds(const std::filesystem::path& file) {
+  io::RawlogReader reader(file);
+  io::RawlogObservation o;
+  std::map<std::string, int> counts;
+  while (reader.next(o)) {
+    std::visit([&](const auto& m) { counts[std::decay_t<decltype(m)>::getTypeName()]++; }, o.data);
+  }
+  return counts;
+}
+
+std::string error_of(const std::filesystem::path& file) {
+  try {
+    count_kinds(file);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Rawlog, ReadsTheRealSenaLogInActionsSensoryFramesFormat) {
+  const auto file = wallslam::test::sena_rawlog();
+  if (file.empty()) GTEST_SKIP() << "mrpt-common datasets not installed";
+  io::RawlogReader reader(file);
+  io::RawlogObservation o;
+  int scans = 0, odometry = 0;
+  int64_t last = 0;
+  while (reader.next(o)) {
+    EXPECT_GE(o.utime, last);
+    last = o.utime;
+    if (auto* s = std::get_if<msgs::laser_scan_t>(&o.data)) {
+      ++scans;
+      EXPECT_EQ(s->nranges, static_cast<int>(s->ranges.size()));
+      EXPECT_NEAR(s->angle_min, -M_PI / 2, 0.02);
+    }
+    if (std::holds_alternative<msgs::odometry_t>(o.data)) ++odometry;
+  }
+  EXPECT_EQ(reader.format(), io::RawlogFormat::ActionsSensoryFrames);
+  // 225 sensory frames, the first without an action before it.
+  EXPECT_EQ(scans, 225);
+  EXPECT_EQ(odometry, 224);
+}
+
+TEST(Rawlog, WriteThenReadRoundTrip) {
+  TempDir dir("rawlog_roundtrip");
+  {
+    io::RawlogWriter w(dir / "x.rawlog");
+    msgs::laser_scan_t s{};
+    s.utime = 1577836800000000 + 123456;
+    s.angle_increment = static_cast<float>(M_PI / 180);
+    s.angle_min = static_cast<float>(-M_PI / 2);
+    s.range_max = 40;
+    s.ranges.assign(181, 5.0f);
+    s.ranges[3] = NAN;
+    s.nranges = 181;
+    s.sensor_pose[0] = 0.35;
+    w.write(s);
+    msgs::imu_t imu{};
+    imu.utime = s.utime + 35000;
+    imu.pitch = 0.1;
+    imu.roll = -0.05;
+    imu.gyro[2] = 0.3;
+    w.write(imu);
+    msgs::odometry_t odo{};
+    odo.utime = s.utime + 50000;
+    odo.x = 1.5;
+    odo.theta = 0.2;
+    w.write(odo);
+  }
+  io::RawlogReader r(dir / "x.rawlog");
+  io::RawlogObservation o;
+  ASSERT_TRUE(r.next(o));
+  const auto& s = std::get<msgs::laser_scan_t>(o.data);
+  EXPECT_EQ(o.label, "LASER");
+  EXPECT_EQ(s.utime, 1577836800000000 + 123456);
+  EXPECT_EQ(s.nranges, 181);
+  EXPECT_TRUE(std::isnan(s.ranges[3]));
+  EXPECT_FLOAT_EQ(s.ranges[4], 5.0f);
+  EXPECT_NEAR(s.angle_increment, M_PI / 180, 1e-6);
+  EXPECT_NEAR(s.sensor_pose[0], 0.35, 1e-9);
+  ASSERT_TRUE(r.next(o));
+  EXPECT_NEAR(std::get<msgs::imu_t>(o.data).pitch, 0.1, 1e-12);
+  EXPECT_NEAR(std::get<msgs::imu_t>(o.data).gyro[2], 0.3, 1e-12);
+  ASSERT_TRUE(r.next(o));
+  EXPECT_NEAR(std::get<msgs::odometry_t>(o.data).x, 1.5, 1e-12);
+  EXPECT_FALSE(r.next(o));
+  EXPECT_EQ(r.format(), io::RawlogFormat::ObservationsOnly);
+}
+
+TEST(Rawlog, TruncatedFileNamesRecordAndByte) {
+  const auto file = wallslam::test::sena_rawlog();
+  if (file.empty()) GTEST_SKIP() << "mrpt-common datasets not installed";
+  TempDir dir("rawlog_truncated");
+  const std::string bytes = wallslam::test::read_file(file);
+  wallslam::test::write_file(dir / "cut.rawlog", bytes.substr(0, 100000));
+  const std::string msg = error_of(dir / "cut.rawlog");
+  EXPECT_NE(msg.find("cut.rawlog: record "), std::string::npos) << msg;
+  EXPECT_NE(msg.find("(byte "), std::string::npos) << msg;
+  EXPECT_NE(msg.find("truncated"), std::string::npos) << msg;
+}
+
+TEST(Rawlog, GarbageEmptyAndMissingFiles) {
+  TempDir dir("rawlog_garbage");
+  wallslam::test::write_file(dir / "junk.rawlog", "this is not a rawlog, just text\n");
+  EXPECT_NE(error_of(dir / "junk.rawlog").find("junk.rawlog: record 0 (byte 0): corrupt rawlog record"),
+            std::string::npos)
+      << error_of(dir / "junk.rawlog");
+  wallslam::test::write_file(dir / "empty.rawlog", "");
+  EXPECT_NE(error_of(dir / "empty.rawlog").find("empty rawlog"), std::string::npos);
+  EXPECT_NE(error_of(dir / "missing.rawlog").find("no such rawlog file"), std::string::npos);
+}

@@ -1,0 +1,24 @@
+#include <gtest/gtest.h>
+
+#include "wallslam/strings.hpp"
+
+using namespace wallslam::core;
+
+TEST(Strings, EditDistanceCountsTranspositionAsOne) {
+  EXPECT_EQ(edit_distance("gate", "gate"), 0);
+  EXPECT_EQ(edit_distance("gtae", "gate"), 1);
+  EXPECT_EQ(edit_distance("visible_map_max_wals", "visible_map_max_walls"), 1);
+  EXPECT_EQ(edit_distance("", "abc"), 3);
+}
+
+TEST(Strings, SuggestsOnlyCloseMatches) {
+  const std::vector<std::string> names = {"visible_map_max_walls", "gate_chi2", "max_chain_depth"};
+  EXPECT_EQ(did_you_mean("visible_map_max_wals", names), " (did you mean 'visible_map_max_walls'?)");
+  EXPECT_EQ(did_you_mean("completely_else", names), "");
+}
+
+TEST(Strings, SplitJoinTrim) {
+  EXPECT_EQ(split("a,b,,c", ','), (std::vector<std::string>{"a", "b", "", "c"}));
+  EXPECT_EQ(join({"a", "b"}, ", "), "a, b");
+  EXPECT_EQ(trim("  x y \t"), "x y");
+}
