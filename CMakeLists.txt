@@ -46,6 +46,10 @@ find_package(Threads REQUIRED)
 include(LcmGen)
 include(WallslamPlugin)
 
+# The build tree looks like an install: share/wallslam holds the data.
+file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/share")
+file(CREATE_LINK "${CMAKE_SOURCE_DIR}/share" "${CMAKE_BINARY_DIR}/share/wallslam" SYMBOLIC)
+
 add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(apps/wallslam)

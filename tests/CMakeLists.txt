@@ -16,7 +16,7 @@ target_compile_definitions(wallslam_test_support PUBLIC ${TEST_DEFINITIONS})
 
 file(GLOB UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(wallslam_unit_tests ${UNIT_TESTS})
-target_link_libraries(wallslam_unit_tests PRIVATE wallslam_test_support wallslam::mrpt
+target_link_libraries(wallslam_unit_tests PRIVATE wallslam_test_support wallslam::mrpt wallslam::sim
   GTest::gtest_main GTest::gmock yaml-cpp)
 add_dependencies(wallslam_unit_tests wallslam)
 gtest_discover_tests(wallslam_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
@@ -42,7 +42,7 @@ file(GLOB BENCHMARKS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp"
 foreach(src IN LISTS BENCHMARKS)
   get_filename_component(name "${src}" NAME_WE)
   add_executable(${name} "${src}")
-  target_link_libraries(${name} PRIVATE wallslam_test_support benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE wallslam_test_support wallslam::sim benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE ${TEST_DEFINITIONS})
   # Benchmarks run in full by hand; the suite only checks they start and finish.
   add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.001 --benchmark_filter=.)

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   };
   add(add_run_command);
   add(add_plugins_command);
+  add(add_simulate_command);
 
   try {
     app.parse(argc, argv);

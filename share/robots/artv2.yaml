@@ -1,0 +1,47 @@
+# iRobot ARTV2 as in the paper: skid-steer base, SICK laser, Crossbow
+# DMU-FOG inertial unit, 12 sonars. Units: metres, seconds; *_deg in degrees.
+name: artv2
+base:
+  length: 1.05
+  width: 0.80
+  track_width: 0.62
+  wheel_base: 0.55
+  max_speed: 1.0              # m/s
+  max_turn_rate_deg: 57       # deg/s
+  max_accel: 0.8              # m/s^2
+  max_turn_accel_deg: 115     # deg/s^2
+odometry:
+  rate_hz: 20
+  distance_noise: 0.02        # 1-sigma, m per sqrt(m) driven
+  turn_slip: 0.30             # turns over-reported by this fraction per rad/s of turn rate
+  turn_slip_noise: 0.30       # 1-sigma random part of that fraction, drawn per turn
+  incline_slip: 0.5           # extra over-report per rad of incline
+  slide_slope_deg: 15         # side slopes steeper than this make the base slide downhill
+  slide_rate: 0.3             # m/s of slide per rad of slope beyond that
+  straight_heading_noise: 0.002  # rad per sqrt(m): heading random walk of the encoders
+laser:
+  x: 0.35
+  y: 0.0
+  z: 0.55
+  yaw_deg: 0
+  beams: 181
+  fov_deg: 180
+  rate_hz: 5
+  range_min: 0.1
+  range_max: 40
+  range_noise: 0.01           # m, 1-sigma
+  latency: 0.2                # s from acquisition to delivery
+imu:
+  period: 0.035               # s
+  gyro_noise: 0.02            # rad/s, 1-sigma per sample (vibration included)
+  gyro_bias: 0.0003           # rad/s, 1-sigma of the constant bias per axis
+  tilt_noise: 0.002           # rad, 1-sigma of reported pitch and roll
+  erection_rate_deg_per_min: 10
+  tilt_drift: 0.0
+sonar:
+  count: 12
+  cone_deg: 30
+  range_max: 6
+  rate_hz: 10
+  mount_height: 0.30          # m: obstacles lower than this are not seen
+  range_noise: 0.03

@@ -1,0 +1,78 @@
+// `wallslam simulate`: byte-identical rawlogs per seed, readable by MRPT's
+// own tools, with the ground truth and the world picture.
+
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "test_support.hpp"
+
+using namespace wallslam::test;
+
+namespace {
+
+CommandResult simulate(const TempDir& dir, const std::string& name, int seed, const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args = {"simulate", (share_dir() / "worlds/test_yard.yaml").string(), "--route",
+                                   (share_dir() / "worlds/test_yard_route.yaml").string(), "-o",
+                                   (dir / (name + ".rawlog")).string(), "--seed", std::to_string(seed), "-q"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return run_cli(args);
+}
+
+}  // namespace
+
+TEST(Simulate, SameSeedGivesByteIdenticalRawlog) {
+  TempDir dir("simulate_determinism");
+  ASSERT_EQ(simulate(dir, "a", 3).exit_code, 0);
+  ASSERT_EQ(simulate(dir, "b", 3).exit_code, 0);
+  ASSERT_EQ(simulate(dir, "c", 4).exit_code, 0);
+  const std::string a = read_file(dir / "a.rawlog");
+  EXPECT_GT(a.size(), 1000000u);
+  EXPECT_EQ(a, read_file(dir / "b.rawlog"));
+  EXPECT_NE(a, read_file(dir / "c.rawlog"));
+  EXPECT_EQ(read_file(dir / "a.gt.tum"), read_file(dir / "b.gt.tum"));
+}
+
+TEST(Simulate, RawlogEditSeesTheExpectedCountsPerLabel) {
+  TempDir dir("simulate_mrpt");
+  ASSERT_EQ(simulate(dir, "yard", 1, {"--duration", "20"}).exit_code, 0);
+  const auto info = run_shell("rawlog-edit --info -i '" + (dir / "yard.rawlog").string() + "'");
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  auto count = [&](const std::string& label) {
+    const std::regex re(label + "\\s*/\\s*(\\d+)\\s*/");
+    std::smatch m;
+    return std::regex_search(info.out, m, re) ? std::stoi(m[1]) : -1;
+  };
+  // 20 s: laser 5 Hz (the last 200 ms still in transit at the end are
+  // delivered), odometry 20 Hz, IMU every 35 ms, sonar 10 Hz.
+  EXPECT_EQ(count("LASER"), 101) << info.out;
+  EXPECT_EQ(count("ODOMETRY"), 401) << info.out;
+  EXPECT_EQ(count("IMU"), 572) << info.out;
+  EXPECT_EQ(count("SONAR"), 201) << info.out;
+  EXPECT_NE(info.out.find("Observations format               : Yes"), std::string::npos);
+}
+
+TEST(Simulate, WritesGroundTruthPictureAndPipeline) {
+  TempDir dir("simulate_outputs");
+  ASSERT_EQ(simulate(dir, "yard", 1, {"--png", (dir / "yard.png").string(), "--duration", "5"}).exit_code, 0);
+  EXPECT_GT(read_file(dir / "yard.png").size(), 10000u);
+  const std::string gt = read_file(dir / "yard.gt.tum");
+  EXPECT_EQ(std::count(gt.begin(), gt.end(), '\n'), 101);
+  // The saved pipeline repeats the run.
+  const auto rerun = run_cli({"run", (dir / "yard.pipeline.yaml").string(), "--out", (dir / "again").string(), "-q"});
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.err;
+  EXPECT_EQ(read_file(dir / "yard.rawlog"), read_file(dir / "again/yard.rawlog"));
+}
+
+TEST(Simulate, BadWorldFileIsOneLine) {
+  TempDir dir("simulate_bad");
+  write_file(dir / "w.yaml", "name: w\nbounds: [-20, -20, 20, 20]\nstart: { x: 0, y: 0 }\nbuildings:\n"
+                             "  - { name: home, rect: [-2, -2, 2, 2] }\n");
+  write_file(dir / "r.yaml", "waypoints: [[5, 5], [10, 10]]\n");
+  const auto r = run_cli({"simulate", (dir / "w.yaml").string(), "--route", (dir / "r.yaml").string(), "-o",
+                          (dir / "x.rawlog").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("w.yaml:3:8: start: the robot starts inside (or against) building 'home'"), std::string::npos)
+      << r.err;
+}
