@@ -20,6 +20,8 @@ using CommandFn = std::function<int()>;
 CommandFn add_run_command(CLI::App& app);
 CommandFn add_plugins_command(CLI::App& app);
 CommandFn add_simulate_command(CLI::App& app);
+CommandFn add_eval_command(CLI::App& app);
+CommandFn add_batch_command(CLI::App& app);
 
 // Prints "wallslam: error: <one line>" to stderr.
 void print_error(const std::string& message);

@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
   add(add_run_command);
   add(add_plugins_command);
   add(add_simulate_command);
+  add(add_eval_command);
+  add(add_batch_command);
 
   try {
     app.parse(argc, argv);

@@ -50,7 +50,7 @@ fences:
   - { points: [[-98, 50], [-70, 50]], height: 1.5, see_through: 0.6 }
   - { points: [[84, -75], [98, -75]], height: 1.5, see_through: 0.6 }
 vegetation:
-  - { rect: [-96, -98, -60, -94], density: 0.15, radius: [0.3, 0.9], height: [0.6, 2.5], see_through: 0.4 }
+  - { rect: [-96, -99.5, -60, -97.5], density: 0.15, radius: [0.3, 0.9], height: [0.6, 2.5], see_through: 0.4 }
   - { rect: [60, 58, 90, 64], density: 0.10, radius: [0.3, 0.8], height: [0.5, 2.0], see_through: 0.4 }
   - { rect: [-20, 91, 10, 98], density: 0.12, radius: [0.3, 0.8], height: [0.5, 2.0], see_through: 0.4 }
   - { rect: [-96, 60, -70, 80], density: 0.05, radius: [0.3, 1.0], height: [0.5, 3.0], see_through: 0.3 }

@@ -116,7 +116,10 @@ void Simulation::physics_step() {
   const double v_horizontal = base_.v * std::cos(base_.attitude.pitch);
   const double nx = base_.x + dt * (v_horizontal * heading.x() + slide.x());
   const double ny = base_.y + dt * (v_horizontal * heading.y() + slide.y());
-  const double nyaw = geometry::wrap_angle(base_.yaw + base_.w * dt);
+  // The base turns about its own vertical (the ground's normal); its
+  // heading changes by w cos(roll) / cos(pitch).
+  const double heading_rate = base_.w * std::cos(base_.attitude.roll) / std::cos(base_.attitude.pitch);
+  const double nyaw = geometry::wrap_angle(base_.yaw + heading_rate * dt);
   const double t = now_us_ * 1e-6;
   const bool blocked = scene_.collides(footprint(nx, ny, nyaw), t, options_.collision_clearance);
   double moved = 0, turned = 0;
@@ -159,7 +162,8 @@ void Simulation::physics_step() {
     if (geometry::point_in_polygon({base_.x, base_.y}, s.region)) surface = s.turn_slip_scale;
   const double slip = (o.turn_slip * std::abs(base_.w) + o.incline_slip * std::abs(incline)) * surface *
                       std::max(0.0, 1.0 + o.turn_slip_noise * turn_slip_factor_);
-  const double dtheta_true = blocked ? 0.5 * cmd_w_ * dt : turned;
+  // What the wheels turned about the body's vertical (not the heading change).
+  const double dtheta_true = blocked ? 0.5 * cmd_w_ * dt : base_.w * dt;
   const double dtheta_enc =
       dtheta_true * (1 + slip) + o.straight_heading_noise * std::sqrt(std::abs(ds)) * rng_odometry_.normal();
   odo_x_ += ds_enc * std::cos(odo_theta_ + dtheta_enc / 2);
@@ -331,6 +335,7 @@ void Simulation::emit_due(const SensorSink& out) {
     if (out.sonar) out.sonar(ring);
     sonar_clock_.next_us += sonar_clock_.period_us;
   }
+  if (laser_clock_.next_us == now_us_ && flushing_) laser_clock_.next_us += laser_clock_.period_us;
   if (laser_clock_.next_us == now_us_) {
     msgs::laser_scan_t scan = take_scan(true);
     const int64_t delivery = now_us_ + quantize(robot_.laser.latency, dt_us_);
@@ -371,16 +376,10 @@ void Simulation::step(const SensorSink& out) {
 }
 
 void Simulation::flush(const SensorSink& out) {
-  while (!in_transit_.empty()) {
-    const int64_t target = in_transit_.front().first;
-    while (now_us_ < target) {
-      physics_step();
-      now_us_ += dt_us_;
-    }
-    if (out.scan) out.scan(in_transit_.front().second);
-    ++stats_.scans;
-    in_transit_.pop_front();
-  }
+  // The sensors keep running until the last scan in transit is delivered;
+  // no new scan is taken.
+  flushing_ = true;
+  while (!in_transit_.empty()) step(out);
 }
 
 }  // namespace wallslam::sim

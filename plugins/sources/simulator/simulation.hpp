@@ -75,7 +75,7 @@ class Simulation {
   int64_t next_event_us() const;
   // Advances to the next sensor event and emits what is due there.
   void step(const SensorSink& out);
-  // Delivers the scans still in transit (at the end of a run).
+  // Runs on (sensors included) until the scans in transit are delivered.
   void flush(const SensorSink& out);
 
   void set_command(double v, double w);
@@ -124,6 +124,7 @@ class Simulation {
   SimulationStats stats_;
   bool in_no_go_ = false;
   double last_contact_s_ = -1e9;
+  bool flushing_ = false;
 
   // Odometry as the encoders see it.
   double odo_x_ = 0, odo_y_ = 0, odo_theta_ = 0, odo_v_ = 0, odo_w_ = 0;

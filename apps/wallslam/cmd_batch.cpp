@@ -1,0 +1,267 @@
+// wallslam batch PIPELINE INPUT... --out DIR: one run per input (and seed),
+// each in its own process, then DIR/summary.csv with a row per run.
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "run_evaluation.hpp"
+#include "wallslam/io/atomic_file.hpp"
+#include "wallslam/registry.hpp"
+#include "wallslam/strings.hpp"
+
+extern char** environ;
+
+namespace wallslam::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct BatchArgs {
+  std::string pipeline;
+  std::vector<std::string> inputs;
+  std::string out;
+  std::string seeds;
+  int jobs = 1;
+  std::vector<std::string> sets, vars, eval_est;
+  std::string align = "se2";
+  bool dry_run = false;
+};
+
+struct Job {
+  std::string name, input;
+  long long seed = -1;
+  std::vector<std::string> argv;
+  fs::path dir;
+  pid_t pid = 0;
+  int exit_code = -1;
+  double wall_s = 0;
+  std::chrono::steady_clock::time_point start;
+};
+
+std::vector<long long> parse_seeds(const std::string& spec) {
+  std::vector<long long> seeds;
+  if (spec.empty()) return seeds;
+  for (const auto& part : core::split(spec, ',')) {
+    const auto dash = part.find('-');
+    try {
+      if (dash == std::string::npos) {
+        seeds.push_back(std::stoll(part));
+      } else {
+        const long long a = std::stoll(part.substr(0, dash)), b = std::stoll(part.substr(dash + 1));
+        if (b < a || b - a > 100000) throw std::invalid_argument("range");
+        for (long long s = a; s <= b; ++s) seeds.push_back(s);
+      }
+    } catch (const std::exception&) {
+      throw core::InputError(core::SourceLocation("command line", 0, 0, "--seeds " + spec),
+                             "expected seeds like 1-50 or 1,4,9");
+    }
+  }
+  return seeds;
+}
+
+// What an input binds: a rawlog sets RAWLOG; a world file sets WORLD (and
+// ROUTE, if WORLD_route.yaml lies next to it).
+std::vector<std::string> bind_input(const std::string& input) {
+  const fs::path p(input);
+  std::error_code ec;
+  if (!fs::exists(p, ec))
+    throw core::InputError(core::SourceLocation("command line", 0, 0, input), "no such input file");
+  const std::string ext = p.extension().string();
+  const std::string abs = fs::absolute(p).string();
+  if (ext == ".yaml" || ext == ".yml") {
+    std::vector<std::string> vars = {"WORLD=" + abs};
+    const fs::path route = p.parent_path() / (p.stem().string() + "_route.yaml");
+    if (fs::exists(route, ec)) vars.push_back("ROUTE=" + fs::absolute(route).string());
+    return vars;
+  }
+  return {"RAWLOG=" + abs};
+}
+
+std::vector<Job> plan_jobs(const BatchArgs& a) {
+  const std::vector<long long> seeds = parse_seeds(a.seeds);
+  std::vector<std::string> inputs = a.inputs;
+  if (inputs.empty() && seeds.empty())
+    throw core::InputError(core::SourceLocation("command line"), "give inputs (rawlogs or world files) and/or --seeds");
+  const std::string cli = (core::executable_dir() / "wallslam").string();
+  std::vector<Job> jobs;
+  std::set<std::string> names;
+  auto add = [&](const std::string& input, long long seed) {
+    Job j;
+    j.input = input;
+    j.seed = seed;
+    std::string name = input.empty() ? "seed" : fs::path(input).stem().string();
+    if (seed >= 0) name += input.empty() ? std::to_string(seed) : "_s" + std::to_string(seed);
+    for (int k = 2; names.count(name); ++k) name += "_" + std::to_string(k);
+    names.insert(name);
+    j.name = name;
+    j.dir = fs::path(a.out) / name;
+    j.argv = {cli, "run", a.pipeline, "--out", j.dir.string(), "-q"};
+    if (!input.empty())
+      for (const auto& v : bind_input(input)) j.argv.insert(j.argv.end(), {"--var", v});
+    for (const auto& v : a.vars) j.argv.insert(j.argv.end(), {"--var", v});
+    for (const auto& s : a.sets) j.argv.insert(j.argv.end(), {"--set", s});
+    if (seed >= 0) j.argv.insert(j.argv.end(), {"--set", "seed=" + std::to_string(seed)});
+    jobs.push_back(std::move(j));
+  };
+  if (inputs.empty())
+    for (long long s : seeds) add("", s);
+  for (const auto& in : inputs) {
+    if (seeds.empty()) add(in, -1);
+    for (long long s : seeds) add(in, s);
+  }
+  return jobs;
+}
+
+void start(Job& j) {
+  fs::create_directories(j.dir);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  const std::string log = (j.dir / "log.txt").string();
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  std::vector<char*> argv;
+  for (auto& s : j.argv) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  j.start = std::chrono::steady_clock::now();
+  if (posix_spawn(&j.pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) {
+    j.pid = 0;
+    j.exit_code = 127;
+  }
+  posix_spawn_file_actions_destroy(&actions);
+}
+
+std::string format_duration(double s) {
+  char buf[32];
+  if (s >= 3600) std::snprintf(buf, sizeof buf, "%dh%02dm", int(s / 3600), int(std::fmod(s, 3600) / 60));
+  else if (s >= 60) std::snprintf(buf, sizeof buf, "%dm%02ds", int(s / 60), int(std::fmod(s, 60)));
+  else std::snprintf(buf, sizeof buf, "%.0fs", s);
+  return buf;
+}
+
+void progress(std::size_t done, std::size_t total, std::size_t failed, double elapsed) {
+  const int width = 30;
+  const int filled = total ? int(width * done / total) : width;
+  std::string bar(filled, '=');
+  if (filled < width) bar += '>' + std::string(width - filled - 1, ' ');
+  const double eta = done ? elapsed / done * (total - done) : 0;
+  std::cerr << "\r[" << bar << "] " << done << "/" << total << " runs" << (failed ? ", " + std::to_string(failed) + " failed" : "")
+            << ", " << format_duration(elapsed) << " elapsed" << (done && done < total ? ", ETA " + format_duration(eta) : "")
+            << "   " << std::flush;
+}
+
+std::string last_error_line(const fs::path& log) {
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (line.find("error") != std::string::npos) last = line;
+  return last;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+int run(const BatchArgs& a) {
+  std::vector<Job> jobs = plan_jobs(a);
+  if (a.dry_run) {
+    for (const auto& j : jobs) std::cout << core::join(j.argv, " ") << "\n";
+    return kExitOk;
+  }
+  fs::create_directories(a.out);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::size_t next = 0, done = 0, failed = 0;
+  std::map<pid_t, std::size_t> running;
+  progress(0, jobs.size(), 0, 0);
+  while (done < jobs.size()) {
+    while (running.size() < static_cast<std::size_t>(a.jobs) && next < jobs.size()) {
+      start(jobs[next]);
+      if (jobs[next].pid) running[jobs[next].pid] = next;
+      else ++done, ++failed;
+      ++next;
+    }
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid <= 0) break;
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    Job& j = jobs[it->second];
+    j.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    j.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - j.start).count();
+    running.erase(it);
+    ++done;
+    if (j.exit_code != 0) ++failed;
+    progress(done, jobs.size(), failed, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::cerr << "\n";
+
+  // One row per run: its status, what metrics.json counted, and the evaluation.
+  std::vector<std::map<std::string, std::string>> rows;
+  std::vector<std::string> columns = {"run", "input", "seed", "status", "wall_s"};
+  std::set<std::string> seen(columns.begin(), columns.end());
+  for (const auto& j : jobs) {
+    std::map<std::string, std::string> row;
+    row["run"] = j.name;
+    row["input"] = j.input;
+    row["seed"] = j.seed >= 0 ? std::to_string(j.seed) : "";
+    row["wall_s"] = std::to_string(j.wall_s);
+    row["status"] = j.exit_code == 0 ? "ok" : "failed (exit " + std::to_string(j.exit_code) + "): " + last_error_line(j.dir / "log.txt");
+    for (const auto& [k, v] : summarize_run(j.dir, a.eval_est, a.align)) {
+      row[k] = v;
+      if (seen.insert(k).second) columns.push_back(k);
+    }
+    rows.push_back(std::move(row));
+  }
+  std::string csv;
+  for (std::size_t i = 0; i < columns.size(); ++i) csv += (i ? "," : "") + csv_field(columns[i]);
+  csv += "\n";
+  for (const auto& row : rows) {
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+      auto it = row.find(columns[i]);
+      csv += (i ? "," : "") + csv_field(it == row.end() ? "" : it->second);
+    }
+    csv += "\n";
+  }
+  core::io::write_file_atomic(fs::path(a.out) / "summary.csv", csv);
+  std::cerr << "wallslam: " << jobs.size() - failed << " of " << jobs.size() << " runs ok; summary in "
+            << (fs::path(a.out) / "summary.csv").string() << "\n";
+  return failed ? kExitFailure : kExitOk;
+}
+
+}  // namespace
+
+CommandFn add_batch_command(CLI::App& app) {
+  auto args = std::make_shared<BatchArgs>();
+  CLI::App* cmd = app.add_subcommand("batch", "Run a pipeline once per input (rawlog or world) and seed; summary.csv");
+  cmd->add_option("pipeline", args->pipeline, "Pipeline YAML file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("inputs", args->inputs, "Rawlogs (bound to ${RAWLOG}) or world files (${WORLD}, ${ROUTE})");
+  cmd->add_option("--out,-o", args->out, "Output folder: DIR/<run>/ and DIR/summary.csv")->required();
+  cmd->add_option("--seeds", args->seeds, "Seeds to run each input with, e.g. 1-50 or 1,3,7");
+  cmd->add_option("-j,--jobs", args->jobs, "Runs at once")->check(CLI::Range(1, 64));
+  cmd->add_option("--set", args->sets, "Override for every run (as in `wallslam run`)");
+  cmd->add_option("--var", args->vars, "Variable for every run (as in `wallslam run`)");
+  cmd->add_option("--eval-est", args->eval_est,
+                  "Trajectory file(s) in each run to evaluate against ground_truth.tum (default trajectory.tum)");
+  cmd->add_option("--align", args->align, "Alignment of the evaluation: none, first or se2")
+      ->check(CLI::IsMember({"none", "first", "se2"}));
+  cmd->add_flag("--dry-run", args->dry_run, "Print the runs' command lines and exit");
+  return [args] { return run(*args); };
+}
+
+}  // namespace wallslam::app

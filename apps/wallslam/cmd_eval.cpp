@@ -1,0 +1,132 @@
+// wallslam eval: trajectory (and map) error metrics as JSON.
+
+#include <fstream>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "wallslam/error.hpp"
+#include "wallslam/eval/consistency.hpp"
+#include "wallslam/eval/trajectory.hpp"
+#include "wallslam/io/tum.hpp"
+#include "wallslam/strings.hpp"
+
+namespace wallslam::app {
+
+namespace {
+
+struct EvalArgs {
+  std::vector<std::string> increments;
+  std::string est, gt, align = "se2", relations;
+  double segment = 10.0, max_dt = 0.05;
+};
+
+// NEES of the heading increments in dead-reckoning calibration files (one
+// file per run): (dtheta - dtheta_true)^2 / var_dtheta.
+std::vector<double> increment_nees(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw core::InputError(core::SourceLocation(file), "cannot read");
+  std::string line;
+  std::getline(in, line);
+  const auto header = core::split(line, ',');
+  auto column = [&](const std::string& name) {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return i;
+    throw core::InputError(core::SourceLocation(file, 1), "no column '" + name + "' (a calibration_file of odometry_inertial?)");
+  };
+  const std::size_t c_est = column("dtheta"), c_var = column("var_dtheta"), c_true = column("dtheta_true");
+  std::vector<double> nees;
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    const auto f = core::split(line, ',');
+    if (f.size() != header.size())
+      throw core::InputError(core::SourceLocation(file, number), "expected " + std::to_string(header.size()) + " fields");
+    if (f[c_true].empty()) continue;
+    const double e = std::stod(f[c_est]) - std::stod(f[c_true]), v = std::stod(f[c_var]);
+    if (v > 0) nees.push_back(e * e / v);
+  }
+  return nees;
+}
+
+int run_increments(const EvalArgs& a) {
+  std::vector<std::vector<double>> runs;
+  for (const auto& f : a.increments) runs.push_back(increment_nees(f));
+  const auto r = eval::anees_report(runs, 1);
+  nlohmann::ordered_json j;
+  j["runs"] = r.runs;
+  j["increments"] = r.samples;
+  j["increment_anees"] = r.anees;
+  j["anees_bounds_95"] = {r.overall_bounds.lower, r.overall_bounds.upper};
+  j["steps_compared"] = r.steps;
+  j["step_anees_bounds_95"] = {r.step_bounds.lower, r.step_bounds.upper};
+  j["steps_in_bounds_frac"] = r.fraction_in_bounds;
+  std::cout << j.dump(2) << "\n";
+  return kExitOk;
+}
+
+int run(const EvalArgs& a) {
+  if (!a.increments.empty()) return run_increments(a);
+  nlohmann::ordered_json j;
+  const auto est = core::io::read_tum(a.est);
+  if (!a.gt.empty()) {
+    const auto gt = core::io::read_tum(a.gt);
+    auto pairs = eval::associate(est, gt, a.max_dt);
+    if (pairs.empty())
+      throw core::InputError(core::SourceLocation(a.est), "no pose has a ground-truth pose within " +
+                                                              std::to_string(a.max_dt) + " s (different clocks?)");
+    const auto how = eval::parse_alignment(a.align);
+    eval::apply_alignment(pairs, eval::alignment(pairs, how));
+    const auto ate = eval::absolute_error(pairs);
+    const auto rpe = eval::relative_error(pairs, a.segment);
+    j["poses_matched"] = ate.poses;
+    j["alignment"] = a.align;
+    j["ate_rmse_m"] = ate.rmse;
+    j["ate_mean_m"] = ate.mean;
+    j["ate_max_m"] = ate.max;
+    j["final_position_error_m"] = ate.final_position_error;
+    j["final_heading_error_deg"] = ate.final_heading_error * 180.0 / geometry::kPi;
+    j["rpe_segment_m"] = a.segment;
+    j["rpe_segments"] = rpe.segments;
+    j["rpe_trans_per_m"] = rpe.trans_per_m;
+    j["rpe_rot_deg_per_m"] = rpe.rot_deg_per_m;
+  }
+  if (!a.relations.empty()) {
+    const auto rel = eval::relation_error(est, eval::read_relations(a.relations));
+    j["relations_used"] = rel.used;
+    j["relations_skipped"] = rel.skipped;
+    j["relations_trans_mean_m"] = rel.trans_mean;
+    j["relations_trans_std_m"] = rel.trans_std;
+    j["relations_rot_mean_deg"] = rel.rot_mean;
+    j["relations_rot_std_deg"] = rel.rot_std;
+  }
+  std::cout << j.dump(2) << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+CommandFn add_eval_command(CLI::App& app) {
+  auto args = std::make_shared<EvalArgs>();
+  CLI::App* cmd = app.add_subcommand("eval", "Error metrics of an estimated trajectory (and map), as JSON");
+  cmd->add_option("--est", args->est, "Estimated trajectory (TUM)")->check(CLI::ExistingFile);
+  cmd->add_option("--increments", args->increments,
+                  "Dead-reckoning calibration CSVs, one per run: heading-increment NEES against chi-square bounds")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--gt", args->gt, "Ground-truth trajectory (TUM)")->check(CLI::ExistingFile);
+  cmd->add_option("--align", args->align, "Alignment before ATE: none, first or se2")
+      ->check(CLI::IsMember({"none", "first", "se2"}));
+  cmd->add_option("--relations", args->relations, "Relations file (t1 t2 x y z roll pitch yaw)")->check(CLI::ExistingFile);
+  cmd->add_option("--segment", args->segment, "Segment length of the relative pose error (m)")->check(CLI::PositiveNumber);
+  cmd->add_option("--max-dt", args->max_dt, "Largest time difference of matched poses (s)")->check(CLI::PositiveNumber);
+  cmd->callback([cmd, args] {
+    if (!args->increments.empty()) return;
+    if (args->est.empty()) throw CLI::ValidationError("--est", "give the estimated trajectory (--est)");
+    if (args->gt.empty() && args->relations.empty())
+      throw CLI::ValidationError("--gt or --relations", "give a ground truth (--gt) or relations (--relations)");
+  });
+  return [args] { return run(*args); };
+}
+
+}  // namespace wallslam::app

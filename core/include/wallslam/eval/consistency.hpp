@@ -1,0 +1,33 @@
+#pragma once
+// Filter consistency: normalized estimation error squared (NEES) averaged
+// over Monte Carlo runs, against the chi-square bounds (ALGORITHMS §7).
+
+#include <cstddef>
+#include <vector>
+
+namespace wallslam::eval {
+
+// Quantile p of the chi-square distribution with k degrees of freedom
+// (Wilson-Hilferty; within a fraction of a percent for k >= 3).
+double chi2_quantile(double p, double k);
+
+struct AneesBounds {
+  double lower = 0, upper = 0;
+};
+// Two-sided 95 % bounds of the average NEES of `runs` runs of a `dof`-dim
+// state: chi2(runs * dof) / runs.
+AneesBounds anees_bounds(std::size_t runs, std::size_t dof, double confidence = 0.95);
+
+struct AneesReport {
+  std::size_t runs = 0, steps = 0, samples = 0;
+  double anees = 0;            // over every sample of every run
+  AneesBounds step_bounds;     // for one step's average over the runs
+  double fraction_in_bounds = 0;  // of the steps
+  AneesBounds overall_bounds;  // for the average over every sample
+};
+
+// nees[r][k]: NEES of run r at step k. Steps are compared across runs up to
+// the shortest run.
+AneesReport anees_report(const std::vector<std::vector<double>>& nees, std::size_t dof);
+
+}  // namespace wallslam::eval

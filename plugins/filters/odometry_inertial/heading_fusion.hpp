@@ -1,0 +1,43 @@
+#pragma once
+// The variance models and the fusion of the odometry and inertial heading
+// increments (paper §IV, ALGORITHMS §4).
+//
+//   inertial:  A_i = c0 + c1 t                      (t: time since the last update)
+//   odometry:  A_o = h s + f(r) |dtheta|            (r = s / |dtheta|, the turning radius)
+//              f(r) = f_sharp for r <= r_sharp, f_straight for r >= r_straight,
+//              log-linear in between: huge for sharp skid-steer turns
+//   distance:  var(s) = k_s |s|
+//   fusion:    w = A_i / (A_i + A_o),  dtheta = w dtheta_o + (1 - w) dtheta_i
+//              var(dtheta) = w^2 A_o + (1 - w)^2 A_i
+// The last is the increment's own variance; the paper's eq. 13 adds the
+// shared posterior (sigma^2_post, 100 % correlated between the two) to it:
+//   w^2 (post + A_o) + (1 - w)^2 (post + A_i) + 2 w (1 - w) post = post + w^2 A_o + (1 - w)^2 A_i.
+
+namespace wallslam::filters {
+
+struct HeadingNoise {
+  double inertial_c0 = 1.0e-7;     // rad^2
+  double inertial_c1 = 1.0e-5;     // rad^2 / s
+  double odometry_per_m = 4.0e-6;  // rad^2 / m   (h)
+  double turn_sharp = 5.0e-3;      // rad          (f at small radii)
+  double turn_straight = 1.0e-5;   // rad          (f at large radii)
+  double radius_sharp = 0.5;       // m
+  double radius_straight = 20.0;   // m
+  double distance_per_m = 4.0e-4;  // m^2 / m     (k_s)
+  double lateral_per_m = 1.0e-4;   // m^2 / m     (sideways slip)
+};
+
+double inertial_variance(const HeadingNoise& n, double dt);
+double turn_coefficient(const HeadingNoise& n, double radius);
+double odometry_heading_variance(const HeadingNoise& n, double distance, double dtheta);
+
+struct FusedHeading {
+  double dtheta = 0;
+  double variance = 0;
+  double odometry_weight = 1;  // w
+};
+
+FusedHeading fuse_heading(double dtheta_odometry, double var_odometry, double dtheta_inertial,
+                          double var_inertial);
+
+}  // namespace wallslam::filters

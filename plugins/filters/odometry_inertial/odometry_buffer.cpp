@@ -1,0 +1,50 @@
+#include "odometry_buffer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wallslam::filters {
+
+bool OdometryBuffer::add(int64_t utime, const geometry::Pose2& pose) {
+  if (!readings_.empty() && utime <= readings_.back().utime) return false;
+  OdometryReading r{utime, pose, 0.0};
+  if (!readings_.empty()) {
+    const OdometryReading& prev = readings_.back();
+    const geometry::Pose2 step = pose.relative_to(prev.pose);
+    const double d = std::hypot(step.x, step.y);
+    r.path = prev.path + (step.x >= 0 ? d : -d);
+  }
+  readings_.push_back(r);
+  return true;
+}
+
+std::optional<OdometryReading> OdometryBuffer::at(int64_t utime) const {
+  if (readings_.empty() || utime < readings_.front().utime || utime > readings_.back().utime) return std::nullopt;
+  const auto hi = std::lower_bound(readings_.begin(), readings_.end(), utime,
+                                   [](const OdometryReading& r, int64_t t) { return r.utime < t; });
+  if (hi->utime == utime) return *hi;
+  const auto lo = hi - 1;
+  const double u = double(utime - lo->utime) / double(hi->utime - lo->utime);
+  OdometryReading r;
+  r.utime = utime;
+  r.pose.x = lo->pose.x + u * (hi->pose.x - lo->pose.x);
+  r.pose.y = lo->pose.y + u * (hi->pose.y - lo->pose.y);
+  r.pose.theta = geometry::wrap_angle(lo->pose.theta + u * geometry::angle_diff(hi->pose.theta, lo->pose.theta));
+  r.path = lo->path + u * (hi->path - lo->path);
+  return r;
+}
+
+double OdometryBuffer::largest_gap(int64_t t0, int64_t t1) const {
+  double gap = 0;
+  for (std::size_t i = 1; i < readings_.size(); ++i) {
+    if (readings_[i].utime < t0 || readings_[i - 1].utime > t1) continue;
+    gap = std::max(gap, (readings_[i].utime - readings_[i - 1].utime) * 1e-6);
+  }
+  return gap;
+}
+
+void OdometryBuffer::prune_before(int64_t utime) {
+  while (readings_.size() > 2 && readings_[1].utime < utime) readings_.pop_front();
+}
+
+}  // namespace wallslam::filters

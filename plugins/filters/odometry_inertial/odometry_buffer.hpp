@@ -1,0 +1,38 @@
+#pragma once
+// Recent wheel-odometry readings, interpolated to any time between them.
+// Each reading also carries the path length driven so far (signed: reverse
+// driving counts negative), which the dead reckoning uses as the distance.
+
+#include <cstdint>
+#include <deque>
+#include <optional>
+
+#include "wallslam/geometry/pose2.hpp"
+
+namespace wallslam::filters {
+
+struct OdometryReading {
+  int64_t utime = 0;
+  geometry::Pose2 pose;  // cumulative odometry pose
+  double path = 0;       // signed distance driven since the first reading (m)
+};
+
+class OdometryBuffer {
+ public:
+  // Appends a reading in time order; returns false (and keeps nothing) for
+  // one not newer than the last.
+  bool add(int64_t utime, const geometry::Pose2& pose);
+  std::optional<OdometryReading> at(int64_t utime) const;  // nullopt outside the readings
+  int64_t newest_utime() const { return readings_.empty() ? 0 : readings_.back().utime; }
+  int64_t oldest_utime() const { return readings_.empty() ? 0 : readings_.front().utime; }
+  bool empty() const { return readings_.empty(); }
+  const OdometryReading& newest() const { return readings_.back(); }
+  // Longest time between consecutive readings within [t0, t1] (s).
+  double largest_gap(int64_t t0, int64_t t1) const;
+  void prune_before(int64_t utime);
+
+ private:
+  std::deque<OdometryReading> readings_;
+};
+
+}  // namespace wallslam::filters

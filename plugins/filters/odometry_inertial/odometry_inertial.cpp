@@ -1,0 +1,338 @@
+// odometry_inertial: odometry + inertial dead reckoning with pitch and roll
+// (see README.md and ALGORITHMS §4-5).
+
+#include <deque>
+#include <fstream>
+#include <memory>
+
+#include "heading_fusion.hpp"
+#include "inertial_integrator.hpp"
+#include "motion_model.hpp"
+#include "odometry_buffer.hpp"
+#include "tilt_buffer.hpp"
+#include "wallslam/io/atomic_file.hpp"
+#include "wallslam/registry.hpp"
+
+namespace wallslam::filters {
+
+using namespace core;
+
+class OdometryInertial : public Node {
+ public:
+  static PluginSpec spec() {
+    PluginSpec s("odometry_inertial", PluginKind::Filter,
+                 "Dead reckoning: odometry and inertial heading fused per scan, with pitch and roll, "
+                 "publishing the motion between scans with its covariance");
+    s.choice("mode", "fused", {"fused", "odometry_only", "inertial_heading"},
+             "Heading source: weighted fusion, odometry only, or the inertial heading only");
+    s.param("lowpass_a", 0.6, "", "Low-pass weight a of the angular rates").range(0, 0.99);
+    s.param("delay_samples", 2, "samples", "Filtered rate stamped this many IMU samples earlier").range(0, 10);
+    s.param("inertial_c0", 1.0e-7, "rad^2", "Inertial heading variance: constant term");
+    s.param("inertial_c1", 1.0e-5, "rad^2/s", "Inertial heading variance per second");
+    s.param("odometry_per_m", 4.0e-6, "rad^2/m", "Odometry heading variance per metre driven");
+    s.param("turn_sharp", 5.0e-3, "rad", "Odometry heading variance per radian turned at radius <= radius_sharp");
+    s.param("turn_straight", 1.0e-5, "rad", "Odometry heading variance per radian turned at radius >= radius_straight");
+    s.param("radius_sharp", 0.5, "m", "Turning radius below which odometry heading is nearly useless").min(1e-3);
+    s.param("radius_straight", 20.0, "m", "Turning radius above which odometry heading is trusted").min(1e-3);
+    s.param("distance_per_m", 4.0e-4, "m^2/m", "Variance of the odometry distance per metre");
+    s.param("lateral_per_m", 1.0e-4, "m^2/m", "Variance of sideways slip per metre");
+    s.param("slope_correction", true, "", "Project odometry onto the horizontal and its turns onto the vertical with pitch/roll");
+    s.param("imu_timeout", 0.3, "s", "No IMU sample for this long is an outage").min(0.01);
+    s.param("max_wait", 0.5, "s", "How long a scan waits for later samples before it is extrapolated").min(0);
+    s.param("odometry_gap", 0.3, "s", "Longer gaps between odometry readings are flagged").min(0.01);
+    s.param("initial_pose", std::vector<double>{0, 0, 0}, "m, m, rad", "Start of the published pose").size(3);
+    s.param("calibration_file", "", "",
+            "If set, write per-scan increments and their errors against the ground truth (CSV, output folder)");
+    s.subscribes_port<msgs::odometry_t>("odometry", "Wheel odometry");
+    s.subscribes_port<msgs::imu_t>("imu", "Inertial readings", false);
+    s.subscribes_port<msgs::laser_scan_t>("scan", "Laser scans (their times are the update times)");
+    s.subscribes_port<msgs::ground_truth_t>("ground_truth", "True poses, for the calibration file", false);
+    s.publishes_port<msgs::motion_t>("motion", "Motion since the previous scan, with covariance and tilt");
+    s.publishes_port<msgs::pose_t>("pose", "The dead-reckoned pose");
+    return s;
+  }
+
+  explicit OdometryInertial(NodeContext& ctx)
+      : ctx_(ctx),
+        motion_pub_(ctx.publisher<msgs::motion_t>("motion")),
+        pose_pub_(ctx.publisher<msgs::pose_t>("pose")) {
+    const Params& p = ctx.params();
+    mode_ = p.get_string("mode");
+    noise_.inertial_c0 = p.get_double("inertial_c0");
+    noise_.inertial_c1 = p.get_double("inertial_c1");
+    noise_.odometry_per_m = p.get_double("odometry_per_m");
+    noise_.turn_sharp = p.get_double("turn_sharp");
+    noise_.turn_straight = p.get_double("turn_straight");
+    noise_.radius_sharp = p.get_double("radius_sharp");
+    noise_.radius_straight = p.get_double("radius_straight");
+    noise_.distance_per_m = p.get_double("distance_per_m");
+    noise_.lateral_per_m = p.get_double("lateral_per_m");
+    slope_correction_ = p.get_bool("slope_correction");
+    imu_timeout_us_ = static_cast<int64_t>(p.get_double("imu_timeout") * 1e6);
+    max_wait_us_ = static_cast<int64_t>(p.get_double("max_wait") * 1e6);
+    odometry_gap_s_ = p.get_double("odometry_gap");
+    const auto& init = p.get_doubles("initial_pose");
+    pose_ = {init[0], init[1], init[2]};
+    imu_wired_ = ctx.subscribes("imu");
+    integrator_ = InertialIntegrator({p.get_double("lowpass_a"), static_cast<int>(p.get_int("delay_samples"))});
+    if (!p.get_string("calibration_file").empty()) {
+      calibration_out_ = std::make_unique<io::AtomicOutput>(ctx.output_dir() / p.get_string("calibration_file"));
+      calibration_.open(calibration_out_->temp_path());
+      calibration_ << "t,dt,distance,radius,dtheta_odometry,dtheta_inertial,dtheta,weight,var_odometry,"
+                      "var_inertial,var_dtheta,dtheta_true\n";
+    }
+
+    ctx.subscribe<msgs::odometry_t>("odometry", [this](const msgs::odometry_t& m) { on_odometry(m); });
+    ctx.subscribe<msgs::imu_t>("imu", [this](const msgs::imu_t& m) { on_imu(m); });
+    ctx.subscribe<msgs::laser_scan_t>("scan", [this](const msgs::laser_scan_t& m) { on_scan(m); });
+    ctx.subscribe<msgs::ground_truth_t>("ground_truth", [this](const msgs::ground_truth_t& m) {
+      if (!truth_.empty() && m.utime <= truth_.back().first) return;
+      truth_.emplace_back(m.utime, m.yaw);
+    });
+  }
+
+  void finish() override {
+    // Scans still waiting are processed with what there is.
+    while (!pending_.empty()) process(pending_.front(), true);
+    auto& m = ctx_.metrics();
+    m.count("scans", scans_);
+    m.count("extrapolated", extrapolated_);
+    m.count("imu_outage_scans", imu_outage_scans_);
+    m.count("odometry_gap_scans", gap_scans_);
+    if (scans_ > 1) m.set("mean_odometry_weight", weight_sum_ / double(scans_ - 1));
+    if (calibration_out_) {
+      calibration_.close();
+      calibration_out_->commit();
+    }
+  }
+
+ private:
+  void on_odometry(const msgs::odometry_t& m) {
+    if (!odometry_.add(m.utime, {m.x, m.y, m.theta})) {
+      ctx_.metrics().fault("odometry_out_of_order", "odometry reading not newer than the last; dropped");
+      return;
+    }
+    newest_data_ = std::max(newest_data_, m.utime);
+    try_process();
+  }
+
+  void on_imu(const msgs::imu_t& m) {
+    if (last_imu_ && m.utime <= last_imu_) {
+      ctx_.metrics().fault("imu_out_of_order", "IMU sample not newer than the last; dropped");
+      return;
+    }
+    if (last_imu_ && m.utime - last_imu_ > imu_timeout_us_) {
+      ctx_.metrics().fault("imu_outage", "no IMU data for " + std::to_string((m.utime - last_imu_) / 1000) +
+                                             " ms; odometry only meanwhile");
+      integrator_.reset();
+    }
+    last_imu_ = m.utime;
+    integrator_.add(m.utime, {m.gyro[0], m.gyro[1], m.gyro[2]}, m.pitch, m.roll);
+    tilt_.add(m.utime, m.pitch, m.roll);
+    newest_data_ = std::max(newest_data_, m.utime);
+    try_process();
+  }
+
+  void on_scan(const msgs::laser_scan_t& m) {
+    const int64_t latest = pending_.empty() ? last_scan_ : std::max(last_scan_, pending_.back());
+    if (have_scan_ && m.utime <= latest) {
+      ctx_.metrics().fault("scan_out_of_order", "scan not newer than the last; dropped");
+      return;
+    }
+    pending_.push_back(m.utime);
+    newest_data_ = std::max(newest_data_, m.utime);
+    try_process();
+  }
+
+  bool imu_covers(int64_t t) const {
+    if (!imu_wired_ || mode_ == "odometry_only") return true;
+    if (!integrator_.empty() && integrator_.newest_utime() >= t) return true;
+    // An outage: the IMU has been silent while other data moved on.
+    return newest_data_ - std::max(last_imu_, t) > imu_timeout_us_;
+  }
+
+  void try_process() {
+    while (!pending_.empty()) {
+      const int64_t t = pending_.front();
+      const bool ready = !odometry_.empty() && odometry_.newest_utime() >= t && imu_covers(t);
+      const bool waited_too_long = newest_data_ - t > max_wait_us_;
+      if (!ready && !waited_too_long) return;
+      process(t, !ready);
+    }
+  }
+
+  // The inertial heading increment over [t0, t1], if the IMU covers it.
+  std::optional<double> inertial_increment(int64_t t0, int64_t t1, bool* extrapolated) const {
+    auto h0 = integrator_.heading_at(t0);
+    auto h1 = integrator_.heading_at(t1);
+    if (h0 && !h1 && !integrator_.empty() && t1 > integrator_.newest_utime() &&
+        newest_data_ - last_imu_ <= imu_timeout_us_) {
+      // Only late, not out: carry the newest rate forward.
+      const int64_t tn = integrator_.newest_utime();
+      h1 = *integrator_.heading_at(tn) + integrator_.filtered_rate().z() * (t1 - tn) * 1e-6;
+      *extrapolated = true;
+    }
+    if (!h0 || !h1) return std::nullopt;
+    return *h1 - *h0;
+  }
+
+  void process(int64_t t, bool forced) {
+    pending_.pop_front();
+    msgs::motion_t out{};
+    out.utime = t;
+    const TiltBuffer::Tilt tilt = tilt_.at(t);
+    out.pitch = tilt.pitch;
+    out.roll = tilt.roll;
+    if (!have_scan_) {
+      have_scan_ = true;
+      last_scan_ = t;
+      out.flags = msgs::motion_t::FLAG_FIRST;
+      out.odometry_weight = 1;
+      publish(out, {0, 0, 0}, Eigen::Matrix3d::Zero());
+      return;
+    }
+    const int64_t t0 = last_scan_;
+    last_scan_ = t;
+    ++scans_;
+    bool extrapolated = false;
+    auto o0 = odometry_.at(t0), o1 = odometry_.at(t);
+    if (!o1 && !odometry_.empty() && t > odometry_.newest_utime()) {
+      o1 = odometry_.newest();  // held: the base is assumed to have stopped
+      extrapolated = true;
+    }
+    if (!o0 && !odometry_.empty() && t0 < odometry_.oldest_utime()) o0 = odometry_.at(odometry_.oldest_utime());
+    if (!o0 || !o1) {  // no odometry at all yet
+      o0 = o1 = OdometryReading{t, {0, 0, 0}, 0};
+      extrapolated = true;
+    }
+    const geometry::Pose2 d = o1->pose.relative_to(o0->pose);
+    double distance = o1->path - o0->path;
+    double dtheta_o = d.theta;
+    const TiltBuffer::Tilt tilt0 = tilt_.at(t0);
+    if (slope_correction_) {
+      // Encoders roll along the ground and turn about its normal.
+      const double pitch = 0.5 * (tilt0.pitch + tilt.pitch), roll = 0.5 * (tilt0.roll + tilt.roll);
+      distance *= std::cos(pitch);
+      dtheta_o *= std::cos(roll) / std::cos(pitch);
+    }
+    const double dt = (t - t0) * 1e-6;
+    const double gap = odometry_.largest_gap(t0, t);
+    double var_distance = noise_.distance_per_m * std::abs(distance);
+    double var_odometry = odometry_heading_variance(noise_, distance, dtheta_o);
+    if (gap > odometry_gap_s_) {
+      // Unseen motion over the gap: as much as the base can do in it.
+      out.flags |= msgs::motion_t::FLAG_ODOMETRY_GAP;
+      ++gap_scans_;
+      var_distance += std::pow(ctx_.robot().base.max_speed * gap, 2) / 4;
+      var_odometry += std::pow(ctx_.robot().base.max_turn_rate * gap, 2) / 4;
+    }
+    const double var_inertial = inertial_variance(noise_, dt);
+    const std::optional<double> dtheta_i =
+        (mode_ == "odometry_only" || !imu_wired_) ? std::nullopt : inertial_increment(t0, t, &extrapolated);
+    FusedHeading h{dtheta_o, var_odometry, 1.0};
+    if (dtheta_i) {
+      if (mode_ == "fused") h = fuse_heading(dtheta_o, var_odometry, *dtheta_i, var_inertial);
+      else if (mode_ == "inertial_heading") h = {*dtheta_i, var_inertial, 0.0};
+    } else if (imu_wired_ && mode_ != "odometry_only") {
+      out.flags |= msgs::motion_t::FLAG_IMU_OUTAGE;
+      ++imu_outage_scans_;
+    }
+    if (extrapolated || forced) {
+      out.flags |= msgs::motion_t::FLAG_EXTRAPOLATED;
+      ++extrapolated_;
+      ctx_.metrics().fault("extrapolated", "scan at " + std::to_string(t) +
+                                               " us is newer than the sensor data; extrapolated");
+    }
+    const ArcMotion arc =
+        arc_motion(distance, h.dtheta, var_distance, h.variance, noise_.lateral_per_m * std::abs(distance));
+    out.prev_utime = t0;
+    out.dx = arc.dx;
+    out.dy = arc.dy;
+    out.dtheta = arc.dtheta;
+    out.odometry_weight = h.odometry_weight;
+    weight_sum_ += h.odometry_weight;
+    publish(out, {arc.dx, arc.dy, arc.dtheta}, arc.covariance);
+    write_calibration(t0, t, dt, distance, dtheta_o, dtheta_i, h, var_odometry, var_inertial);
+    const int64_t keep = t0 - 1000000;
+    odometry_.prune_before(keep);
+    integrator_.prune_before(keep);
+    tilt_.prune_before(keep);
+  }
+
+  void publish(msgs::motion_t& out, const geometry::Pose2& d, const Eigen::Matrix3d& q) {
+    for (int i = 0; i < 9; ++i) out.cov[i] = q(i / 3, i % 3);
+    motion_pub_.publish(out);
+    // Dead-reckoned pose: compose, and propagate the covariance.
+    const double c = std::cos(pose_.theta), s = std::sin(pose_.theta);
+    Eigen::Matrix3d f = Eigen::Matrix3d::Identity();
+    f(0, 2) = -s * d.x - c * d.y;
+    f(1, 2) = c * d.x - s * d.y;
+    Eigen::Matrix3d g = Eigen::Matrix3d::Identity();
+    g.topLeftCorner<2, 2>() << c, -s, s, c;
+    pose_cov_ = f * pose_cov_ * f.transpose() + g * q * g.transpose();
+    pose_ = pose_.compose(d);
+    msgs::pose_t p{};
+    p.utime = out.utime;
+    p.x = pose_.x;
+    p.y = pose_.y;
+    p.theta = pose_.theta;
+    for (int i = 0; i < 9; ++i) p.cov[i] = pose_cov_(i / 3, i % 3);
+    p.pitch = out.pitch;
+    p.roll = out.roll;
+    pose_pub_.publish(p);
+  }
+
+  std::optional<double> true_heading(int64_t t) const {
+    for (std::size_t i = 1; i < truth_.size(); ++i) {
+      if (truth_[i].first < t) continue;
+      const auto& [ta, ya] = truth_[i - 1];
+      const auto& [tb, yb] = truth_[i];
+      if (t < ta) return std::nullopt;
+      const double u = tb > ta ? double(t - ta) / double(tb - ta) : 0.0;
+      return ya + u * geometry::angle_diff(yb, ya);
+    }
+    return std::nullopt;
+  }
+
+  void write_calibration(int64_t t0, int64_t t, double dt, double distance, double dtheta_o,
+                         const std::optional<double>& dtheta_i, const FusedHeading& h, double var_o, double var_i) {
+    if (!calibration_out_) return;
+    const auto y0 = true_heading(t0), y1 = true_heading(t);
+    const double radius = std::abs(dtheta_o) > 1e-12 ? std::abs(distance / dtheta_o) : 1e12;
+    char line[512];
+    std::snprintf(line, sizeof line, "%.6f,%.4f,%.6f,%.4g,%.9f,%.9f,%.9f,%.6f,%.6g,%.6g,%.6g,%s\n", t * 1e-6, dt,
+                  distance, radius, dtheta_o, dtheta_i.value_or(NAN), h.dtheta, h.odometry_weight, var_o, var_i,
+                  h.variance, (y0 && y1) ? std::to_string(geometry::angle_diff(*y1, *y0)).c_str() : "");
+    calibration_ << line;
+    // Keep the ground truth buffer short too.
+    while (truth_.size() > 2 && truth_[1].first < t0 - 1000000) truth_.pop_front();
+  }
+
+  NodeContext& ctx_;
+  Publisher<msgs::motion_t> motion_pub_;
+  Publisher<msgs::pose_t> pose_pub_;
+  std::string mode_;
+  HeadingNoise noise_;
+  bool slope_correction_ = true, imu_wired_ = false;
+  int64_t imu_timeout_us_ = 0, max_wait_us_ = 0;
+  double odometry_gap_s_ = 0.3;
+
+  OdometryBuffer odometry_;
+  InertialIntegrator integrator_;
+  TiltBuffer tilt_;
+  std::deque<int64_t> pending_;
+  std::deque<std::pair<int64_t, double>> truth_;
+  int64_t last_scan_ = 0, last_imu_ = 0, newest_data_ = 0;
+  bool have_scan_ = false;
+
+  geometry::Pose2 pose_;
+  Eigen::Matrix3d pose_cov_ = Eigen::Matrix3d::Zero();
+  int64_t scans_ = 0, extrapolated_ = 0, imu_outage_scans_ = 0, gap_scans_ = 0;
+  double weight_sum_ = 0;
+  std::unique_ptr<io::AtomicOutput> calibration_out_;
+  std::ofstream calibration_;
+};
+
+}  // namespace wallslam::filters
+
+WALLSLAM_PLUGIN(wallslam::filters::OdometryInertial)
