@@ -17,7 +17,7 @@ target_compile_definitions(wallslam_test_support PUBLIC ${TEST_DEFINITIONS})
 file(GLOB UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(wallslam_unit_tests ${UNIT_TESTS})
 target_link_libraries(wallslam_unit_tests PRIVATE wallslam_test_support wallslam::mrpt wallslam::sim
-  wallslam::dead_reckoning
+  wallslam::dead_reckoning wallslam::walls wallslam::endpoints
   GTest::gtest_main GTest::gmock yaml-cpp)
 add_dependencies(wallslam_unit_tests wallslam)
 gtest_discover_tests(wallslam_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
@@ -39,11 +39,17 @@ add_test(NAME out_of_tree_plugin
     -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin/run_test.cmake)
 set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600 LABELS integration)
 
+add_library(wallslam_bench_support STATIC bench/support/wall_baselines.cpp)
+target_link_libraries(wallslam_bench_support PUBLIC wallslam::walls ${OpenCV_LIBS})
+target_include_directories(wallslam_bench_support SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+
 file(GLOB BENCHMARKS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp")
 foreach(src IN LISTS BENCHMARKS)
   get_filename_component(name "${src}" NAME_WE)
   add_executable(${name} "${src}")
-  target_link_libraries(${name} PRIVATE wallslam_test_support wallslam::sim benchmark::benchmark)
+  target_include_directories(${name} PRIVATE bench)
+  target_link_libraries(${name} PRIVATE wallslam_test_support wallslam::sim wallslam::walls wallslam::endpoints
+    wallslam::dead_reckoning wallslam_bench_support benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE ${TEST_DEFINITIONS})
   # Benchmarks run in full by hand; the suite only checks they start and finish.
   add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.001 --benchmark_filter=.)

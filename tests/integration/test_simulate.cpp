@@ -43,12 +43,13 @@ TEST(Simulate, RawlogEditSeesTheExpectedCountsPerLabel) {
     std::smatch m;
     return std::regex_search(info.out, m, re) ? std::stoi(m[1]) : -1;
   };
-  // 20 s: laser 5 Hz (the last 200 ms still in transit at the end are
-  // delivered), odometry 20 Hz, IMU every 35 ms, sonar 10 Hz.
+  // 20 s of scans at 5 Hz (t = 0 .. 20 s); the other sensors run on for the
+  // 200 ms until the last scan is delivered: odometry at 20 Hz to 20.2 s,
+  // IMU every 35 ms, sonar at 10 Hz.
   EXPECT_EQ(count("LASER"), 101) << info.out;
-  EXPECT_EQ(count("ODOMETRY"), 401) << info.out;
-  EXPECT_EQ(count("IMU"), 572) << info.out;
-  EXPECT_EQ(count("SONAR"), 201) << info.out;
+  EXPECT_EQ(count("ODOMETRY"), 405) << info.out;
+  EXPECT_EQ(count("IMU"), 578) << info.out;
+  EXPECT_EQ(count("SONAR"), 203) << info.out;
   EXPECT_NE(info.out.find("Observations format               : Yes"), std::string::npos);
 }
 
@@ -57,7 +58,7 @@ TEST(Simulate, WritesGroundTruthPictureAndPipeline) {
   ASSERT_EQ(simulate(dir, "yard", 1, {"--png", (dir / "yard.png").string(), "--duration", "5"}).exit_code, 0);
   EXPECT_GT(read_file(dir / "yard.png").size(), 10000u);
   const std::string gt = read_file(dir / "yard.gt.tum");
-  EXPECT_EQ(std::count(gt.begin(), gt.end(), '\n'), 101);
+  EXPECT_EQ(std::count(gt.begin(), gt.end(), '\n'), 105);  // 20 Hz over 5.2 s
   // The saved pipeline repeats the run.
   const auto rerun = run_cli({"run", (dir / "yard.pipeline.yaml").string(), "--out", (dir / "again").string(), "-q"});
   ASSERT_EQ(rerun.exit_code, 0) << rerun.err;

@@ -86,9 +86,9 @@ std::optional<double> Scene::hit_obstacle(const Obstacle& ob, const Vec2& o2, co
 
 RayHit Scene::cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_range, double t,
                    core::Rng& rng) const {
-  RayHit best{max_range, HitKind::None};
+  RayHit best{max_range, HitKind::None, -1};
   const double dxy = std::hypot(d.x(), d.y());
-  if (auto g = terrain_.intersect(o, d, max_range)) best = {*g, HitKind::Ground};
+  if (auto g = terrain_.intersect(o, d, max_range)) best = {*g, HitKind::Ground, -1};
   if (dxy < 1e-9) return best;
   const Vec2 o2(o.x(), o.y()), d2(d.x() / dxy, d.y() / dxy);
   const double dz_per_t = d.z() / dxy;  // height change per metre of horizontal travel
@@ -101,7 +101,7 @@ RayHit Scene::cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double ma
       Obstacle ob{HitKind::Mover, e, {0, 0}, 0, false, box.height, true, 0.0};
       if (auto h = hit_obstacle(ob, o2, d2, max_t, o, dz_per_t, rng)) {
         max_t = *h;
-        best = {*h / dxy, HitKind::Mover};
+        best = {*h / dxy, HitKind::Mover, -1};
       }
     }
   }
@@ -123,7 +123,7 @@ RayHit Scene::cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double ma
       const Obstacle& ob = obstacles_[id];
       if (auto h = hit_obstacle(ob, o2, d2, max_t, o, dz_per_t, rng)) {
         max_t = *h;
-        best = {*h / dxy, ob.kind};
+        best = {*h / dxy, ob.kind, id};
       }
     }
     const double t_exit = std::min(next_x, next_y);

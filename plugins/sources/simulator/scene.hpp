@@ -19,6 +19,7 @@ enum class HitKind { None, Wall, Fence, Box, Plant, Mover, Ground };
 struct RayHit {
   double range = 0;   // m along the ray
   HitKind kind = HitKind::None;
+  int obstacle = -1;  // static obstacle hit (Scene::obstacle_segment), or -1
 };
 
 class Scene {
@@ -34,6 +35,11 @@ class Scene {
   // Whether a footprint (polygon on the ground) touches any obstacle taller
   // than `clearance` at time t.
   bool collides(const Polygon& footprint, double t, double clearance) const;
+
+  // Static obstacles by index: walls, fence pieces, box sides, plants.
+  int obstacles() const { return static_cast<int>(obstacles_.size()); }
+  HitKind obstacle_kind(int i) const { return obstacles_[static_cast<std::size_t>(i)].kind; }
+  const Segment& obstacle_segment(int i) const { return obstacles_[static_cast<std::size_t>(i)].seg; }
 
   const Terrain& terrain() const { return terrain_; }
   const World& world() const { return world_; }

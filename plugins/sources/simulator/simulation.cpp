@@ -283,6 +283,23 @@ msgs::laser_scan_t Simulation::take_scan(bool noisy) {
   return m;
 }
 
+std::vector<RayHit> Simulation::ideal_hits(const BaseState& state) const {
+  const auto& l = robot_.laser;
+  const Eigen::Matrix3d r = geometry::rotation_zyx(state.yaw, state.attitude.pitch, state.attitude.roll);
+  const Eigen::Vector3d origin =
+      Eigen::Vector3d(state.x, state.y, state.attitude.z) + r * Eigen::Vector3d(l.mount.x, l.mount.y, l.mount.z);
+  const Eigen::Matrix3d r_laser = r * geometry::rotation_zyx(l.mount.yaw, 0, 0);
+  const double step = l.beams > 1 ? l.fov / (l.beams - 1) : 0.0;
+  core::Rng opaque(1);
+  std::vector<RayHit> hits;
+  for (int i = 0; i < l.beams; ++i) {
+    const double bearing = -l.fov / 2 + i * step;
+    const Eigen::Vector3d d = r_laser * Eigen::Vector3d(std::cos(bearing), std::sin(bearing), 0);
+    hits.push_back(scene_.cast(origin, d, l.range_max, now_us_ * 1e-6, opaque));
+  }
+  return hits;
+}
+
 msgs::laser_scan_t Simulation::ideal_scan() const {
   // take_scan(false) touches no random stream; keep this const for callers.
   return const_cast<Simulation*>(this)->take_scan(false);
@@ -338,6 +355,7 @@ void Simulation::emit_due(const SensorSink& out) {
   if (laser_clock_.next_us == now_us_ && flushing_) laser_clock_.next_us += laser_clock_.period_us;
   if (laser_clock_.next_us == now_us_) {
     msgs::laser_scan_t scan = take_scan(true);
+    if (out.scan_taken) out.scan_taken(scan.utime, base_);
     const int64_t delivery = now_us_ + quantize(robot_.laser.latency, dt_us_);
     scan.utime = stamp(now_us_);
     scan.receive_utime = utime(delivery);

@@ -39,6 +39,12 @@ struct SimulationOptions {
   double collision_clearance = 0.1;  // m: lower obstacles are driven over
 };
 
+struct BaseState {
+  double x = 0, y = 0, yaw = 0;  // true pose on the ground
+  double v = 0, w = 0;           // actual speed along the surface, turn rate
+  Attitude attitude;
+};
+
 // What the sensors emit, as the bus messages.
 struct SensorSink {
   std::function<void(const msgs::laser_scan_t&)> scan;
@@ -47,13 +53,10 @@ struct SensorSink {
   std::function<void(const msgs::sonar_ring_t&)> sonar;
   std::function<void(const msgs::ground_truth_t&)> ground_truth;
   std::function<void(const msgs::sim_status_t&)> status;
+  // The moment a scan is taken (before its latency), with the true state.
+  std::function<void(int64_t utime, const BaseState&)> scan_taken;
 };
 
-struct BaseState {
-  double x = 0, y = 0, yaw = 0;  // true pose on the ground
-  double v = 0, w = 0;           // actual speed along the surface, turn rate
-  Attitude attitude;
-};
 
 struct SimulationStats {
   int collisions = 0;
@@ -88,6 +91,8 @@ class Simulation {
 
   // One laser scan from the current pose, without noise or faults (tests).
   msgs::laser_scan_t ideal_scan() const;
+  // What each beam of a noiseless scan from `state` hits (evaluation).
+  std::vector<RayHit> ideal_hits(const BaseState& state) const;
 
  private:
   struct Clock {

@@ -51,6 +51,13 @@ inline Eigen::Matrix3d rotation_zyx(double yaw, double pitch, double roll) {
   return r;
 }
 
+// Horizontal offset of a sensor mounted at `mount` (robot frame) from the
+// robot's origin, in the heading-aligned level frame: (Ry(p) Rx(r) m)_xy.
+inline Eigen::Vector2d mount_horizontal_offset(const Eigen::Vector3d& mount, double pitch, double roll) {
+  const Eigen::Vector3d o = rotation_zyx(0, pitch, roll) * mount;
+  return {o.x(), o.y()};
+}
+
 // Height of the laser-plane point at in-plane coordinates (u, v) above the
 // laser, for a plane tilted by (pitch, roll): z = e1.z u + e2.z v with e the
 // columns of Ry(pitch) Rx(roll).

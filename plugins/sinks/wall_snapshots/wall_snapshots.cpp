@@ -1,0 +1,109 @@
+// wall_snapshots: a few scans drawn with the walls found in them
+// (see README.md).
+
+#include <cmath>
+#include <deque>
+
+#include "wallslam/io/atomic_file.hpp"
+#include "wallslam/io/canvas.hpp"
+#include "wallslam/registry.hpp"
+
+namespace wallslam::sinks {
+
+using namespace core;
+
+class WallSnapshots : public Node {
+ public:
+  static PluginSpec spec() {
+    PluginSpec s("wall_snapshots", PluginKind::Sink,
+                 "Draws chosen scans (raw points) with the walls and endpoints found in them, panels in one PNG");
+    s.param("file", "wall_snapshots.png", "", "Picture to write (output folder)");
+    s.param("every", 40, "scans", "Draw every n-th scan that has walls").min(1);
+    s.param("first", 0, "", "Skip scans before this sequence number").min(0);
+    s.param("panels", 6, "", "How many scans to draw").range(1, 24);
+    s.param("columns", 3, "", "Panels per row").range(1, 8);
+    s.param("range", 20.0, "m", "Extent drawn around the laser").min(1);
+    s.param("panel_px", 420, "px", "Size of one panel").range(100, 2000);
+    s.subscribes_port<msgs::laser_scan_t>("scan", "Laser scans");
+    s.subscribes_port<msgs::wall_observations_t>("walls", "Walls found in each scan");
+    return s;
+  }
+
+  explicit WallSnapshots(NodeContext& ctx) : ctx_(ctx) {
+    const Params& p = ctx.params();
+    every_ = p.get_int("every");
+    first_ = p.get_int("first");
+    panels_ = p.get_int("panels");
+    ctx.subscribe<msgs::laser_scan_t>("scan", [this](const msgs::laser_scan_t& s) {
+      scans_.push_back(s);
+      while (scans_.size() > 32) scans_.pop_front();
+    });
+    ctx.subscribe<msgs::wall_observations_t>("walls", [this](const msgs::wall_observations_t& w) { on_walls(w); });
+  }
+
+  void finish() override {
+    if (drawn_.empty()) return;
+    const Params& p = ctx_.params();
+    const int columns = static_cast<int>(std::min<long long>(p.get_int("columns"), static_cast<long long>(drawn_.size())));
+    const int rows = static_cast<int>((drawn_.size() + columns - 1) / columns);
+    const int px = drawn_.front().cols;
+    cv::Mat sheet(rows * px, columns * px, CV_8UC3, cv::Scalar(255, 255, 255));
+    for (std::size_t i = 0; i < drawn_.size(); ++i)
+      drawn_[i].copyTo(sheet(cv::Rect(int(i % columns) * px, int(i / columns) * px, px, px)));
+    io::AtomicOutput out(ctx_.output_dir() / p.get_string("file"));
+    cv::imwrite(out.temp_path().string(), sheet);
+    out.commit();
+    ctx_.metrics().count("panels", static_cast<int64_t>(drawn_.size()));
+  }
+
+ private:
+  void on_walls(const msgs::wall_observations_t& w) {
+    if (static_cast<long long>(drawn_.size()) >= panels_ || w.nwalls == 0 || w.scan_seq < first_) return;
+    if (eligible_++ % every_ != 0) return;
+    for (const auto& s : scans_)
+      if (s.utime == w.utime) {
+        drawn_.push_back(draw(s, w));
+        return;
+      }
+  }
+
+  cv::Mat draw(const msgs::laser_scan_t& scan, const msgs::wall_observations_t& w) const {
+    const Params& p = ctx_.params();
+    const double r = p.get_double("range");
+    const int px = static_cast<int>(p.get_int("panel_px"));
+    // Laser frame, x (forward) up the panel: draw (v, u) as (x, y) flipped.
+    io::Canvas c(-r, -r / 4, r, r * 7 / 4, (px - 20) / (2 * r), 10);
+    auto at = [](double u, double v) { return Eigen::Vector2d(-v, u); };
+    cv::rectangle(c.image(), {0, 0}, {c.image().cols - 1, c.image().rows - 1}, {200, 200, 200});
+    for (int i = 0; i < scan.nranges; ++i) {
+      const float range = scan.ranges[static_cast<std::size_t>(i)];
+      if (!std::isfinite(range) || range <= scan.range_min || range >= scan.range_max) continue;
+      const double b = scan.angle_min + i * double(scan.angle_increment);
+      c.dot(at(range * std::cos(b), range * std::sin(b)), 0.05, {90, 90, 90}, 1);
+    }
+    c.dot(at(0, 0), 0.2, {0, 0, 200}, 3);
+    const cv::Scalar colors[3] = {{40, 160, 40}, {200, 90, 20}, {40, 40, 220}};  // tracked, map, new
+    for (const auto& wall : w.walls) {
+      const cv::Scalar color = colors[std::clamp<int>(wall.origin, 0, 2)];
+      c.line(at(wall.x0, wall.y0), at(wall.x1, wall.y1), color, wall.is_new_wall || wall.map_id >= 0 ? 3 : 1);
+      for (int e = 0; e < 2; ++e) {
+        if (!wall.end_real[e]) continue;
+        const Eigen::Vector2d end = e == 0 ? at(wall.x0, wall.y0) : at(wall.x1, wall.y1);
+        cv::circle(c.image(), c.px(end), wall.end_kind[e] == msgs::wall_observation_t::END_CORNER ? 6 : 4,
+                   {0, 0, 0}, 2, cv::LINE_AA);
+      }
+    }
+    c.text("scan " + std::to_string(scan.seq) + ": " + std::to_string(w.nwalls) + " walls", {8, 20});
+    c.scale_bar();
+    return c.image();
+  }
+
+  NodeContext& ctx_;
+  long long every_ = 1, first_ = 0, panels_ = 6, eligible_ = 0;
+  std::deque<msgs::laser_scan_t> scans_;
+  std::vector<cv::Mat> drawn_;
+};
+
+}  // namespace wallslam::sinks
+
+WALLSLAM_PLUGIN(wallslam::sinks::WallSnapshots)
