@@ -17,7 +17,8 @@ namespace wallslam::app {
 namespace {
 
 struct EvalArgs {
-  std::vector<std::string> increments;
+  std::vector<std::string> increments, nees_runs;
+  std::string cov_file = "slam_cov.csv";
   std::string est, gt, align = "se2", relations;
   double segment = 10.0, max_dt = 0.05;
 };
@@ -66,8 +67,32 @@ int run_increments(const EvalArgs& a) {
   return kExitOk;
 }
 
+// Pose NEES of one run folder: its covariance file against its ground truth.
+std::vector<double> pose_nees(const std::filesystem::path& dir, const std::string& cov_file, double max_dt) {
+  const auto est = eval::read_pose_covariances(dir / cov_file);
+  const auto gt = core::io::read_tum(dir / "ground_truth.tum");
+  return eval::pose_nees(est, gt, max_dt);
+}
+
+int run_nees(const EvalArgs& a) {
+  std::vector<std::vector<double>> runs;
+  for (const auto& d : a.nees_runs) runs.push_back(pose_nees(d, a.cov_file, a.max_dt));
+  const auto r = eval::anees_report(runs, 3);
+  nlohmann::ordered_json j;
+  j["runs"] = r.runs;
+  j["poses"] = r.samples;
+  j["pose_anees"] = r.anees;
+  j["anees_bounds_95"] = {r.overall_bounds.lower, r.overall_bounds.upper};
+  j["steps_compared"] = r.steps;
+  j["step_anees_bounds_95"] = {r.step_bounds.lower, r.step_bounds.upper};
+  j["steps_in_bounds_frac"] = r.fraction_in_bounds;
+  std::cout << j.dump(2) << "\n";
+  return kExitOk;
+}
+
 int run(const EvalArgs& a) {
   if (!a.increments.empty()) return run_increments(a);
+  if (!a.nees_runs.empty()) return run_nees(a);
   nlohmann::ordered_json j;
   const auto est = core::io::read_tum(a.est);
   if (!a.gt.empty()) {
@@ -114,6 +139,10 @@ CommandFn add_eval_command(CLI::App& app) {
   cmd->add_option("--increments", args->increments,
                   "Dead-reckoning calibration CSVs, one per run: heading-increment NEES against chi-square bounds")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--nees-runs", args->nees_runs,
+                  "Run folders (each with ground_truth.tum and a pose covariance file): pose ANEES against chi-square bounds")
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--cov-file", args->cov_file, "Name of the pose covariance file in each run folder");
   cmd->add_option("--gt", args->gt, "Ground-truth trajectory (TUM)")->check(CLI::ExistingFile);
   cmd->add_option("--align", args->align, "Alignment before ATE: none, first or se2")
       ->check(CLI::IsMember({"none", "first", "se2"}));
@@ -121,7 +150,7 @@ CommandFn add_eval_command(CLI::App& app) {
   cmd->add_option("--segment", args->segment, "Segment length of the relative pose error (m)")->check(CLI::PositiveNumber);
   cmd->add_option("--max-dt", args->max_dt, "Largest time difference of matched poses (s)")->check(CLI::PositiveNumber);
   cmd->callback([cmd, args] {
-    if (!args->increments.empty()) return;
+    if (!args->increments.empty() || !args->nees_runs.empty()) return;
     if (args->est.empty()) throw CLI::ValidationError("--est", "give the estimated trajectory (--est)");
     if (args->gt.empty() && args->relations.empty())
       throw CLI::ValidationError("--gt or --relations", "give a ground truth (--gt) or relations (--relations)");

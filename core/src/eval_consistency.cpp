@@ -2,6 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <string>
+
+#include <Eigen/Cholesky>
+
+#include "wallslam/error.hpp"
+#include "wallslam/geometry/angles.hpp"
+#include "wallslam/strings.hpp"
 
 namespace wallslam::eval {
 
@@ -65,6 +73,52 @@ AneesReport anees_report(const std::vector<std::vector<double>>& nees, std::size
   }
   r.fraction_in_bounds = r.steps ? double(inside) / double(r.steps) : 0;
   return r;
+}
+
+std::vector<PoseWithCovariance> read_pose_covariances(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw core::InputError(core::SourceLocation(file.string()), "cannot read the pose covariance file");
+  std::vector<PoseWithCovariance> out;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (number == 1 && line.rfind("t,", 0) == 0) continue;  // header
+    if (line.empty()) continue;
+    const auto f = core::split(line, ',');
+    if (f.size() != 10)
+      throw core::InputError(core::SourceLocation(file.string(), number),
+                             "expected 10 fields (t,x,y,theta,cxx,cxy,cxt,cyy,cyt,ctt), found " + std::to_string(f.size()));
+    double v[10];
+    for (int i = 0; i < 10; ++i) {
+      char* end = nullptr;
+      v[i] = std::strtod(f[static_cast<std::size_t>(i)].c_str(), &end);
+      if (end == f[static_cast<std::size_t>(i)].c_str() || *end != '\0' || !std::isfinite(v[i]))
+        throw core::InputError(core::SourceLocation(file.string(), number),
+                               "field " + std::to_string(i + 1) + " is not a number");
+    }
+    PoseWithCovariance p;
+    p.t = v[0];
+    p.pose = {v[1], v[2], v[3]};
+    p.cov << v[4], v[5], v[6], v[5], v[7], v[8], v[6], v[8], v[9];
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::vector<double> pose_nees(const std::vector<PoseWithCovariance>& est, const std::vector<core::io::StampedPose>& gt,
+                              double max_dt) {
+  std::vector<double> nees;
+  std::size_t j = 0;
+  for (const auto& e : est) {
+    while (j + 1 < gt.size() && std::abs(gt[j + 1].t - e.t) <= std::abs(gt[j].t - e.t)) ++j;
+    if (gt.empty() || std::abs(gt[j].t - e.t) > max_dt) continue;
+    const Eigen::LLT<Eigen::Matrix3d> llt(e.cov);
+    if (llt.info() != Eigen::Success || e.cov.diagonal().minCoeff() < 1e-12) continue;
+    Eigen::Vector3d err(e.pose.x() - gt[j].x, e.pose.y() - gt[j].y, geometry::angle_diff(e.pose.z(), gt[j].yaw()));
+    nees.push_back(err.dot(llt.solve(err)));
+  }
+  return nees;
 }
 
 }  // namespace wallslam::eval

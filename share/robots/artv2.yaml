@@ -33,8 +33,8 @@ laser:
   latency: 0.2                # s from acquisition to delivery
 imu:
   period: 0.035               # s
-  gyro_noise: 0.02            # rad/s, 1-sigma per sample (vibration included)
-  gyro_bias: 0.0003           # rad/s, 1-sigma of the constant bias per axis
+  gyro_noise: 0.003           # rad/s, 1-sigma per sample (vibration included; about 2 deg/sqrt(h))
+  gyro_bias: 0.00005          # rad/s, 1-sigma of the constant bias per axis (about 10 deg/h, a FOG)
   tilt_noise: 0.002           # rad, 1-sigma of reported pitch and roll
   erection_rate_deg_per_min: 10
   tilt_drift: 0.0

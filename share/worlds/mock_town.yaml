@@ -1,23 +1,25 @@
 # A mock town like the paper's urban training site: about 200 m x 200 m, 18
 # buildings along several streets, unpaved ground with ruts and holes,
 # vehicles and debris in the streets, a bus that parks and then leaves, and
-# very rough ground behind the buildings (north), where the robot starts: a
-# 30-degree ramp up to a plateau that slopes 10 degrees across the driving
-# direction.
+# very rough ground behind the buildings (north), where the robot starts:
+# a slope of 9-10 degrees across the driving direction, then a berm with
+# 30-degree faces. The rough ground stays low enough that the laser plane
+# still cuts the building walls (it sees over roofs from a 6 m plateau).
 name: mock_town
 bounds: [-100, -100, 100, 100]
-start: { x: -30, y: 86, yaw_deg: 0 }
+start: { x: -95, y: 54, yaw_deg: 0 }
 seed: 7
 terrain:
   resolution: 0.25
   features:
-    - { type: ramp, from: [0, 56], to: [0, 66], rise: 5.8, edge: 2.5 }      # 30 deg
-    - { type: ramp, from: [0, 70], to: [0, 100], rise: 4.6, edge: 4 }        # 9 deg
-    - { type: rough, region: [-100, 58, 100, 100], amplitude: 0.05, wavelength: 5, seed: 11 }
-    - { type: rough, region: [-100, -100, 100, 54], amplitude: 0.035, wavelength: 3, seed: 12 }
+    - { type: ramp, from: [0, 49], to: [0, 59], rise: 1.65, edge: 2 }        # 9-10 deg across the north track
+    - { type: ramp, from: [-2.1, 54], to: [0, 54], rise: 1.2, half_width: 7, edge: 0.6 }   # berm: 30 deg up
+    - { type: ramp, from: [1.0, 54], to: [3.1, 54], rise: -1.2, half_width: 7, edge: 0.6 } # and down
+    - { type: rough, region: [-100, 48, 100, 100], amplitude: 0.05, wavelength: 5, seed: 11 }
+    - { type: rough, region: [-100, -100, 100, 47], amplitude: 0.035, wavelength: 3, seed: 12 }
     - { type: ruts, from: [-98, -2.2], to: [98, -2.2], spacing: 1.6, width: 0.25, depth: 0.07 }
     - { type: ruts, from: [40, -95], to: [40, 52], spacing: 1.6, width: 0.25, depth: 0.06 }
-    - { type: ruts, from: [-38, 52], to: [-38, -95], spacing: 1.6, width: 0.25, depth: 0.06 }
+    - { type: ruts, from: [-38, 46], to: [-38, -95], spacing: 1.6, width: 0.25, depth: 0.06 }
     - { type: hill, center: [12, -4], radius: 0.9, height: -0.22 }          # holes
     - { type: hill, center: [-56, 3], radius: 0.8, height: -0.18 }
     - { type: hill, center: [38, 30], radius: 1.1, height: -0.25 }
@@ -47,7 +49,7 @@ buildings:
   - { name: B17, rect: [-24, 32, -8, 42], height: 6 }
   - { name: B18, rect: [10, -46, 26, -34], height: 5 }
 fences:
-  - { points: [[-98, 50], [-70, 50]], height: 1.5, see_through: 0.6 }
+  - { points: [[-98, 61], [-70, 61]], height: 1.5, see_through: 0.6 }
   - { points: [[84, -75], [98, -75]], height: 1.5, see_through: 0.6 }
 vegetation:
   - { rect: [-96, -99.5, -60, -97.5], density: 0.15, radius: [0.3, 0.9], height: [0.6, 2.5], see_through: 0.4 }
@@ -57,7 +59,7 @@ vegetation:
 boxes:
   - { kind: car, center: [-20, 6.5], yaw_deg: 0, size: [4.2, 1.8, 1.5] }
   - { kind: car, center: [30, -7], yaw_deg: 8, size: [4.4, 1.8, 1.5] }
-  - { kind: truck, center: [46, 30], yaw_deg: 90, size: [7.0, 2.4, 2.8] }
+  - { kind: truck, center: [46, 39], yaw_deg: 90, size: [7.0, 2.4, 2.8] }
   - { kind: car, center: [-33, -50], yaw_deg: 85, size: [4.2, 1.8, 1.5] }
   - { kind: car, center: [-80, 6.5], yaw_deg: 180, size: [4.2, 1.8, 1.5] }
   - { kind: debris, center: [0, -7.5], yaw_deg: 20, size: [1.0, 1.0, 0.9] }

@@ -1,36 +1,32 @@
-# A large, nearly closed loop (about 1 km), driven clockwise once around the
-# site: over the rough plateau behind the buildings (9-degree cross slope),
-# down the 30-degree ramp, along the main and side streets with detours
-# between the blocks, around the south, and back up the ramp to the start.
+# A large, nearly closed loop (about 1.05 km), driven once around the site
+# the way the paper's robot was driven by hand: east along the rough north
+# track behind the buildings (a 9-10 degree cross slope and a berm with
+# 30-degree faces), down past the eastern blocks, west along the southern
+# edge, up the west side, through the streets between the blocks and the
+# main street, and back along the north track to near the start.
 world: mock_town.yaml
 speed: 0.8
 lookahead: 2.0
 waypoints:
-  - [-30, 90]
-  - [20, 90]
-  - [20, 70]
-  - [60, 70]
-  - [60, 90]
-  - [96, 90]
-  - [96, 48]
-  - [70, 48]
-  - [70, 28]
-  - [96, 28]
-  - [96, 0]
-  - [40, 0]
+  - [-95, 54]
+  - [40, 53]
+  - [40, 30]
+  - [78, 30]
+  - [78, -30]
   - [40, -30]
-  - [80, -30]
-  - [80, -94]
-  - [2, -94]
-  - [2, -58]
-  - [-38, -58]
-  - [-38, -94]
-  - [-96, -94]
-  - [-96, -60]
-  - [-76, -60]
-  - [-76, -30]
-  - [-96, -30]
-  - [-96, 0]
-  - [-38, 0]
-  - [-38, 84]
-  - [-33, 90]
+  - [40, -55]
+  - [-92, -55]
+  - [-92, 53]
+  - [-70, 53]
+  - [-70, 30]
+  - [-38, 30]
+  - [-38, -30]
+  - [-7, -30]
+  - [-7, 0]
+  - [40, 0]
+  - [40, 53]
+  - [-4, 53]
+  - [-4, 29]
+  - [-28, 29]
+  - [-28, 53]
+  - [-78, 53]

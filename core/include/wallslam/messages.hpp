@@ -22,6 +22,7 @@
 #include "wallslam_msgs/pose_t.hpp"
 #include "wallslam_msgs/sim_status_t.hpp"
 #include "wallslam_msgs/sonar_ring_t.hpp"
+#include "wallslam_msgs/trigger_t.hpp"
 #include "wallslam_msgs/wall_observation_t.hpp"
 #include "wallslam_msgs/wall_observations_t.hpp"
 

@@ -127,11 +127,16 @@ bool WallExtractor::stable_in_world(const Track& t) const {
   const double travelled = (from.back().position() - from.front().position()).norm();
   const double turned = std::abs(geometry::angle_diff(from.back().theta, from.front().theta));
   if (travelled < options_.confirm_motion && turned < 0.1) return false;
+  // Distances measured from where the robot is now, not from the origin of
+  // the odometry frame: far from it, the noise of each sighting's angle
+  // would swamp the distance.
+  const Vec2 here = from.back().position();
   double rho_min = 1e300, rho_max = -1e300, a_min = 1e300, a_max = -1e300;
   for (const Line& l : t.world) {
     const double da = geometry::angle_diff(l.alpha, t.world.back().alpha);
-    rho_min = std::min(rho_min, l.rho);
-    rho_max = std::max(rho_max, l.rho);
+    const double rho = l.rho - l.normal().dot(here);
+    rho_min = std::min(rho_min, rho);
+    rho_max = std::max(rho_max, rho);
     a_min = std::min(a_min, da);
     a_max = std::max(a_max, da);
   }

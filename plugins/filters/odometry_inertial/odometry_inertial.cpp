@@ -4,6 +4,7 @@
 #include <deque>
 #include <fstream>
 #include <memory>
+#include <stdexcept>
 
 #include "heading_fusion.hpp"
 #include "inertial_integrator.hpp"
@@ -27,8 +28,8 @@ class OdometryInertial : public Node {
              "Heading source: weighted fusion, odometry only, or the inertial heading only");
     s.param("lowpass_a", 0.6, "", "Low-pass weight a of the angular rates").range(0, 0.99);
     s.param("delay_samples", 2, "samples", "Filtered rate stamped this many IMU samples earlier").range(0, 10);
-    s.param("inertial_c0", 1.0e-7, "rad^2", "Inertial heading variance: constant term");
-    s.param("inertial_c1", 1.0e-5, "rad^2/s", "Inertial heading variance per second");
+    s.param("inertial_c0", 3.5e-8, "rad^2", "Inertial heading variance: constant term");
+    s.param("inertial_c1", 5.0e-8, "rad^2/s", "Inertial heading variance per second");
     s.param("odometry_per_m", 4.0e-6, "rad^2/m", "Odometry heading variance per metre driven");
     s.param("turn_sharp", 5.0e-3, "rad", "Odometry heading variance per radian turned at radius <= radius_sharp");
     s.param("turn_straight", 1.0e-5, "rad", "Odometry heading variance per radian turned at radius >= radius_straight");
@@ -45,7 +46,9 @@ class OdometryInertial : public Node {
             "If set, write per-scan increments and their errors against the ground truth (CSV, output folder)");
     s.subscribes_port<msgs::odometry_t>("odometry", "Wheel odometry");
     s.subscribes_port<msgs::imu_t>("imu", "Inertial readings", false);
-    s.subscribes_port<msgs::laser_scan_t>("scan", "Laser scans (their times are the update times)");
+    s.subscribes_port<msgs::laser_scan_t>("scan", "Laser scans (their times are the update times)", false);
+    s.subscribes_port<msgs::landmark_observations_t>(
+        "landmarks", "Landmark readings: their times are the update times when there is no scan", false);
     s.subscribes_port<msgs::ground_truth_t>("ground_truth", "True poses, for the calibration file", false);
     s.publishes_port<msgs::motion_t>("motion", "Motion since the previous scan, with covariance and tilt");
     s.publishes_port<msgs::pose_t>("pose", "The dead-reckoned pose");
@@ -84,7 +87,13 @@ class OdometryInertial : public Node {
 
     ctx.subscribe<msgs::odometry_t>("odometry", [this](const msgs::odometry_t& m) { on_odometry(m); });
     ctx.subscribe<msgs::imu_t>("imu", [this](const msgs::imu_t& m) { on_imu(m); });
-    ctx.subscribe<msgs::laser_scan_t>("scan", [this](const msgs::laser_scan_t& m) { on_scan(m); });
+    if (!ctx.subscribes("scan") && !ctx.subscribes("landmarks"))
+      throw std::invalid_argument("node '" + ctx.name() +
+                                  "' (odometry_inertial): wire 'scan' or 'landmarks' (the update times)");
+    ctx.subscribe<msgs::laser_scan_t>("scan", [this](const msgs::laser_scan_t& m) { on_update_time(m.utime); });
+    if (!ctx.subscribes("scan"))
+      ctx.subscribe<msgs::landmark_observations_t>(
+          "landmarks", [this](const msgs::landmark_observations_t& m) { on_update_time(m.utime); });
     ctx.subscribe<msgs::ground_truth_t>("ground_truth", [this](const msgs::ground_truth_t& m) {
       if (!truth_.empty() && m.utime <= truth_.back().first) return;
       truth_.emplace_back(m.utime, m.yaw);
@@ -133,14 +142,14 @@ class OdometryInertial : public Node {
     try_process();
   }
 
-  void on_scan(const msgs::laser_scan_t& m) {
+  void on_update_time(int64_t utime) {
     const int64_t latest = pending_.empty() ? last_scan_ : std::max(last_scan_, pending_.back());
-    if (have_scan_ && m.utime <= latest) {
+    if (have_scan_ && utime <= latest) {
       ctx_.metrics().fault("scan_out_of_order", "scan not newer than the last; dropped");
       return;
     }
-    pending_.push_back(m.utime);
-    newest_data_ = std::max(newest_data_, m.utime);
+    pending_.push_back(utime);
+    newest_data_ = std::max(newest_data_, utime);
     try_process();
   }
 

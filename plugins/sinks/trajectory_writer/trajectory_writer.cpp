@@ -1,5 +1,6 @@
 // trajectory_writer: poses, odometry and ground truth to TUM files (see README.md).
 
+#include <cstdio>
 #include <fstream>
 #include <memory>
 
@@ -41,6 +42,8 @@ class TrajectoryWriter : public Node {
     s.param("pose_file", "trajectory.tum", "", "File for the estimated poses (in the output folder)");
     s.param("odometry_file", "odometry.tum", "", "File for the odometry poses");
     s.param("ground_truth_file", "ground_truth.tum", "", "File for the ground truth");
+    s.param("covariance_file", "", "",
+            "If set, also the estimated poses with their 3x3 covariance (CSV: t,x,y,theta,cxx,cxy,cxt,cyy,cyt,ctt)");
     s.subscribes_port<msgs::pose_t>("pose", "Estimated poses", false);
     s.subscribes_port<msgs::odometry_t>("odometry", "Wheel odometry", false);
     s.subscribes_port<msgs::ground_truth_t>("ground_truth", "True poses (simulation)", false);
@@ -52,9 +55,15 @@ class TrajectoryWriter : public Node {
     const auto& p = ctx.params();
     if (ctx.subscribes("pose")) {
       pose_ = std::make_unique<TumStream>(dir / p.get_string("pose_file"));
+      if (!p.get_string("covariance_file").empty()) {
+        cov_output_ = std::make_unique<io::AtomicOutput>(dir / p.get_string("covariance_file"));
+        cov_.open(cov_output_->temp_path());
+        cov_ << "t,x,y,theta,cxx,cxy,cxt,cyy,cyt,ctt\n";
+      }
       ctx.subscribe<msgs::pose_t>("pose", [this](const msgs::pose_t& m) {
         pose_->write(io::StampedPose::from_euler(utime_to_seconds(m.utime), m.x, m.y, 0.0, m.theta,
                                                  m.pitch, m.roll));
+        if (cov_output_) write_covariance(m);
       });
     }
     if (ctx.subscribes("odometry")) {
@@ -78,14 +87,27 @@ class TrajectoryWriter : public Node {
       if (!stream) continue;
       stream->commit();
     }
+    if (cov_output_) {
+      cov_.close();
+      cov_output_->commit();
+    }
     if (pose_) ctx_.metrics().count("poses", pose_->count());
     if (odometry_) ctx_.metrics().count("odometry_poses", odometry_->count());
     if (truth_) ctx_.metrics().count("ground_truth_poses", truth_->count());
   }
 
  private:
+  void write_covariance(const msgs::pose_t& m) {
+    char line[400];
+    std::snprintf(line, sizeof line, "%.6f,%.6f,%.6f,%.9f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", utime_to_seconds(m.utime),
+                  m.x, m.y, m.theta, m.cov[0], m.cov[1], m.cov[2], m.cov[4], m.cov[5], m.cov[8]);
+    cov_ << line;
+  }
+
   NodeContext& ctx_;
   std::unique_ptr<TumStream> pose_, odometry_, truth_;
+  std::unique_ptr<io::AtomicOutput> cov_output_;
+  std::ofstream cov_;
 };
 
 }  // namespace wallslam::sinks

@@ -2,8 +2,12 @@
 // Filter consistency: normalized estimation error squared (NEES) averaged
 // over Monte Carlo runs, against the chi-square bounds (ALGORITHMS §7).
 
+#include <Eigen/Core>
 #include <cstddef>
+#include <filesystem>
 #include <vector>
+
+#include "wallslam/io/tum.hpp"
 
 namespace wallslam::eval {
 
@@ -29,5 +33,21 @@ struct AneesReport {
 // nees[r][k]: NEES of run r at step k. Steps are compared across runs up to
 // the shortest run.
 AneesReport anees_report(const std::vector<std::vector<double>>& nees, std::size_t dof);
+
+// A planar pose estimate with its covariance (x, y, theta).
+struct PoseWithCovariance {
+  double t = 0;
+  Eigen::Vector3d pose = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+};
+// The CSV of trajectory_writer's covariance_file. Throws core::InputError
+// with the line of a malformed row.
+std::vector<PoseWithCovariance> read_pose_covariances(const std::filesystem::path& file);
+
+// NEES of each estimate against the ground-truth pose within max_dt of it
+// (estimates with a singular covariance, e.g. the fixed first pose, are
+// left out).
+std::vector<double> pose_nees(const std::vector<PoseWithCovariance>& est, const std::vector<core::io::StampedPose>& gt,
+                              double max_dt);
 
 }  // namespace wallslam::eval

@@ -1,0 +1,332 @@
+#include "cekf_backend.hpp"
+
+#include <Eigen/Cholesky>
+#include <stdexcept>
+
+#include "wallslam/geometry/angles.hpp"
+
+namespace wallslam::filters {
+
+using Eigen::Index;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+using MatrixXe = LongMatrix;
+
+void CekfBackend::reset(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov) {
+  levels_.clear();
+  top_.clear();
+  Level vm;
+  vm.x = pose;
+  vm.p = cov;
+  vm.phi = MatrixXd::Identity(3, 3);
+  vm.info.set_zero(3);
+  levels_.push_back(std::move(vm));
+  steps_ = 0;
+}
+
+void CekfBackend::predict(const Eigen::Vector3d& delta, const Eigen::Matrix3d& delta_cov) {
+  Level& a = visible();
+  const map::PoseStep s = map::compose_pose(a.x.head<3>(), delta, delta_cov);
+  a.x.head<3>() = s.pose;
+  const Index n = a.size();
+  const MatrixXd cross = s.j_pose * a.p.topRightCorner(3, n - 3);
+  a.p.topRightCorner(3, n - 3) = cross;
+  a.p.bottomLeftCorner(n - 3, 3) = cross.transpose();
+  a.p.topLeftCorner<3, 3>() = s.j_pose * a.p.topLeftCorner<3, 3>() * s.j_pose.transpose() + s.noise;
+  // Phi = J Phi, J being the identity on the points.
+  a.phi.topRows(3) = (s.j_pose * a.phi.topRows(3)).eval();
+  ++steps_;
+}
+
+map::Vec2 CekfBackend::point(int id) const {
+  const Level& l = levels_.at(top_.at(id));
+  return l.x.segment<2>(l.at.at(id));
+}
+
+Eigen::Matrix2d CekfBackend::point_cov(int id) const {
+  const Level& l = levels_.at(top_.at(id));
+  const Index i = l.at.at(id);
+  return l.p.block<2, 2>(i, i);
+}
+
+bool CekfBackend::is_current(int id) const {
+  auto it = top_.find(id);
+  return it != top_.end() && it->second + 1 == levels_.size();
+}
+
+std::vector<int> CekfBackend::point_ids() const {
+  std::vector<int> ids;
+  for (const auto& [id, level] : top_) ids.push_back(id);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+std::size_t CekfBackend::state_size() const { return 3 + 2 * top_.size(); }
+
+std::vector<Index> CekfBackend::state_indices(const Level& level, const std::vector<int>& ids) const {
+  std::vector<Index> idx = {0, 1, 2};
+  for (int id : ids) {
+    const Index i = level.at.at(id);
+    idx.push_back(i);
+    idx.push_back(i + 1);
+  }
+  return idx;
+}
+
+void CekfBackend::maybe_freeze() {
+  if (visible_points() >= options_.visible_map_max_points) start_new_visible_map();
+}
+
+void CekfBackend::start_new_visible_map() {
+  const Level& old = visible();
+  Level vm;
+  vm.x = old.x.head<3>();
+  vm.p = old.p.topLeftCorner<3, 3>();
+  vm.phi = MatrixXd::Identity(3, 3);
+  vm.info.set_zero(3);
+  levels_.push_back(std::move(vm));
+  ++visible_maps_;
+  max_depth_seen_ = std::max(max_depth_seen_, chain_depth());
+  if (chain_depth() > options_.max_chain_depth) global_update();
+}
+
+MatrixXd CekfBackend::initial_rows(const Level& father, int id, const Level& level) const {
+  const Index fi = father.at.at(id);
+  MatrixXd rows = MatrixXd::Zero(2, level.size());
+  rows.leftCols<3>() = father.p.block(fi, 0, 2, 3);
+  for (std::size_t k = 0; k < level.members.size(); ++k) {
+    const int m = level.members[k];
+    if (!level.from_father.count(m)) continue;  // new in this level: no correlation at its start
+    rows.block<2, 2>(0, 3 + 2 * static_cast<Index>(k)) = father.p.block<2, 2>(fi, father.at.at(m));
+  }
+  return rows;
+}
+
+void CekfBackend::append(Level& level, int id, const map::Vec2& x, const MatrixXd& p_col, const Eigen::Matrix2d& p_ii,
+                         const MatrixXd& phi_row, bool from_father) {
+  const Index n = level.size();
+  level.x.conservativeResize(n + 2);
+  level.x.segment<2>(n) = x;
+  level.p.conservativeResize(n + 2, n + 2);
+  level.p.block(0, n, n, 2) = p_col;
+  level.p.block(n, 0, 2, n) = p_col.transpose();
+  level.p.block<2, 2>(n, n) = p_ii;
+  level.phi.conservativeResize(n + 2, n + 2);
+  level.phi.block(0, n, n, 2).setZero();
+  level.phi.block(n, 0, 2, n + 2) = phi_row;
+  level.info.grow(n + 2);
+  level.members.push_back(id);
+  level.at[id] = n;
+  if (from_father) level.from_father.insert(id);
+}
+
+void CekfBackend::bring_into(std::size_t k, int id) {
+  const Level& father = levels_[k - 1];
+  Level& level = levels_[k];
+  const MatrixXd r0 = initial_rows(father, id, level);  // P_{i,A0}
+  const MatrixXe r0e = r0.cast<long double>();
+  const Index fi = father.at.at(id);
+  const map::Vec2 x = father.x.segment<2>(fi) + (r0e * level.info.theta()).cast<double>();
+  const MatrixXd p_col = level.phi * r0.transpose();
+  const MatrixXe r0_psi = r0e * level.info.psi();
+  const Eigen::Matrix2d p_ii =
+      (father.p.block<2, 2>(fi, fi).cast<long double>() - r0_psi * r0e.transpose()).cast<double>();
+  MatrixXd phi_row(2, level.size() + 2);
+  phi_row << -r0_psi.cast<double>(), MatrixXd::Identity(2, 2);
+  append(level, id, x, p_col, p_ii, phi_row, true);
+}
+
+void CekfBackend::move_up(int id) {
+  // One level at a time, each son applying its own matrices.
+  const std::size_t top = top_.at(id), last = levels_.size() - 1;
+  for (std::size_t k = top + 1; k <= last; ++k) bring_into(k, id);
+  top_[id] = last;
+  ++moved_up_;
+}
+
+void CekfBackend::activate(const std::vector<int>& ids) {
+  bool all_current = true;
+  for (int id : ids) {
+    if (!has_point(id)) throw std::logic_error("cekf: no point " + std::to_string(id));
+    all_current = all_current && is_current(id);
+  }
+  if (all_current) return;
+  maybe_freeze();
+  for (int id : ids)
+    if (!is_current(id)) move_up(id);
+}
+
+MatrixXd CekfBackend::innovation_cov(const std::vector<int>& ids, const MatrixXd& h, const MatrixXd& r) const {
+  bool all_current = true;
+  for (int id : ids) all_current = all_current && is_current(id);
+  const Level& a = visible();
+  if (all_current) {
+    const auto idx = state_indices(a, ids);
+    return h * a.p(idx, idx) * h.transpose() + r;
+  }
+  // Points down the chain: their own (older) covariance, without the cross
+  // terms with the pose, which only the move-up would give. Good enough to
+  // gate with.
+  MatrixXd s = h.leftCols<3>() * a.p.topLeftCorner<3, 3>() * h.leftCols<3>().transpose() + r;
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const auto hk = h.middleCols<2>(3 + 2 * static_cast<Index>(k));
+    s += hk * point_cov(ids[k]) * hk.transpose();
+  }
+  return s;
+}
+
+bool CekfBackend::update(const std::vector<int>& ids, const VectorXd& innovation, const MatrixXd& h, const MatrixXd& r) {
+  ++steps_;
+  Level& a = visible();
+  for (int id : ids)
+    if (!is_current(id)) throw std::logic_error("cekf: update on a point not in the visible map");
+  const auto idx = state_indices(a, ids);
+  const MatrixXd h_phi = h * a.phi(idx, Eigen::all);        // m x n
+  const MatrixXd pht = a.p(Eigen::all, idx) * h.transpose();  // n x m
+  const MatrixXd s = h * pht(idx, Eigen::all) + r;
+  const Eigen::LLT<MatrixXd> llt(s);
+  if (llt.info() != Eigen::Success) {
+    report("step " + std::to_string(steps_) + ": innovation covariance not positive definite; update skipped");
+    return false;
+  }
+  // Psi and theta with Phi as it was before this update.
+  const MatrixXd s_inv_h_phi = llt.solve(h_phi);         // m x n
+  a.info.add(h_phi, s_inv_h_phi, innovation);
+  const MatrixXd w = llt.solve(pht.transpose()).transpose();  // n x m
+  a.phi.noalias() -= w * h_phi;
+  a.x.noalias() += w * innovation;
+  a.x(2) = geometry::wrap_angle(a.x(2));
+  a.p.noalias() -= w * pht.transpose();
+  map::symmetrize(a.p);
+  for (Index i : idx)
+    if (!(a.p(i, i) > 0)) {
+      report("step " + std::to_string(steps_) + ": covariance lost positive definiteness (visible state " +
+             std::to_string(i) + ")");
+      break;
+    }
+  return true;
+}
+
+std::vector<int> CekfBackend::add_points(const std::vector<map::Vec2>& means, const MatrixXd& g_pose, const MatrixXd& c,
+                                         map::InitMethod method, double large_variance) {
+  maybe_freeze();
+  Level& a = visible();
+  const Index n = a.size(), k = static_cast<Index>(2 * means.size());
+  MatrixXd cross = MatrixXd::Zero(k, n);   // new points against A
+  MatrixXd block(k, k);
+  MatrixXd phi_rows = MatrixXd::Zero(k, n);
+  switch (method) {
+    case map::InitMethod::Full:
+      cross = g_pose * a.p.topRows(3);
+      phi_rows = g_pose * a.phi.topRows(3);  // so that P_new,B = G P_pose,B
+      block = g_pose * a.p.topLeftCorner<3, 3>() * g_pose.transpose() + c;
+      break;
+    case map::InitMethod::Paper:
+      cross.leftCols<3>() = g_pose * a.p.topLeftCorner<3, 3>();
+      block = g_pose * a.p.topLeftCorner<3, 3>() * g_pose.transpose() + c;
+      break;
+    case map::InitMethod::LargeVariance:
+      block = large_variance * MatrixXd::Identity(k, k);
+      break;
+  }
+  std::vector<int> ids;
+  for (Index i = 0; i < k / 2; ++i) {
+    const int id = next_id_++;
+    ids.push_back(id);
+    // Each new point against A and the new points added before it.
+    const Index m = a.size();
+    MatrixXd col(m, 2);
+    col.topRows(n) = cross.middleRows<2>(2 * i).transpose();
+    col.bottomRows(m - n) = block.block(0, 2 * i, 2 * i, 2);
+    MatrixXd phi_row = MatrixXd::Zero(2, m + 2);
+    phi_row.leftCols(n) = phi_rows.middleRows<2>(2 * i);
+    phi_row.rightCols<2>().setIdentity();
+    append(a, id, means[static_cast<std::size_t>(i)], col, block.block<2, 2>(2 * i, 2 * i), phi_row, false);
+    top_[id] = levels_.size() - 1;
+  }
+  return ids;
+}
+
+void CekfBackend::extend_point(int id, int anchor, double s) {
+  if (!is_current(id) || !is_current(anchor)) throw std::logic_error("cekf: extending a point not in the visible map");
+  // A linear map of the visible states: x_A <- F x_A, P_AA <- F P_AA F^T
+  // and, as P_AB = Phi P_AB0, Phi <- F Phi (as in the prediction).
+  Level& l = visible();
+  const Index i = l.at.at(id), a = l.at.at(anchor);
+  l.x.segment<2>(i) = l.x.segment<2>(a) + s * (l.x.segment<2>(i) - l.x.segment<2>(a));
+  const MatrixXd rows = (1 - s) * l.p.middleRows<2>(a) + s * l.p.middleRows<2>(i);
+  l.p.middleRows<2>(i) = rows;
+  const MatrixXd cols = (1 - s) * l.p.middleCols<2>(a) + s * l.p.middleCols<2>(i);
+  l.p.middleCols<2>(i) = cols;
+  map::symmetrize(l.p);
+  const MatrixXd phi_rows = (1 - s) * l.phi.middleRows<2>(a) + s * l.phi.middleRows<2>(i);
+  l.phi.middleRows<2>(i) = phi_rows;
+}
+
+CekfBackend::Level CekfBackend::collapse() const {
+  Level f = levels_.front();
+  for (std::size_t k = 1; k < levels_.size(); ++k) {
+    const Level& l = levels_[k];
+    // B: the points of the collapsed map that this level does not hold.
+    std::vector<int> b_ids;
+    std::vector<Index> b_at;
+    for (int id : f.members)
+      if (!l.at.count(id)) {
+        b_ids.push_back(id);
+        b_at.push_back(f.at.at(id));
+      }
+    const Index na = l.size(), nb = static_cast<Index>(2 * b_ids.size());
+    std::vector<Index> b_idx;
+    for (Index i : b_at) {
+      b_idx.push_back(i);
+      b_idx.push_back(i + 1);
+    }
+    // P_{A0,B}: rows of the level's states at its start (zero for new points).
+    MatrixXd p_a0b = MatrixXd::Zero(na, nb);
+    p_a0b.topRows(3) = f.p(std::vector<Index>{0, 1, 2}, b_idx);
+    for (std::size_t m = 0; m < l.members.size(); ++m) {
+      const int id = l.members[m];
+      if (!l.from_father.count(id)) continue;
+      const Index fi = f.at.at(id);
+      p_a0b.middleRows<2>(3 + 2 * static_cast<Index>(m)) = f.p(std::vector<Index>{fi, fi + 1}, b_idx);
+    }
+    const MatrixXe p_a0b_e = p_a0b.cast<long double>();
+    const VectorXd x_b = f.x(b_idx) + (p_a0b_e.transpose() * l.info.theta()).cast<double>();
+    const MatrixXd p_ab = l.phi * p_a0b;
+    const MatrixXd p_bb =
+        (f.p(b_idx, b_idx).cast<long double>() - p_a0b_e.transpose() * l.info.psi() * p_a0b_e).cast<double>();
+    Level next;
+    next.members = l.members;
+    next.members.insert(next.members.end(), b_ids.begin(), b_ids.end());
+    for (std::size_t m = 0; m < next.members.size(); ++m) next.at[next.members[m]] = 3 + 2 * static_cast<Index>(m);
+    next.x.resize(na + nb);
+    next.x << l.x, x_b;
+    next.p.resize(na + nb, na + nb);
+    next.p << l.p, p_ab, p_ab.transpose(), p_bb;
+    map::symmetrize(next.p);
+    f = std::move(next);
+  }
+  return f;
+}
+
+void CekfBackend::global_update() {
+  ++global_updates_;
+  if (levels_.size() == 1) return;
+  Level full = collapse();
+  full.phi = MatrixXd::Identity(full.size(), full.size());
+  full.info.set_zero(full.size());
+  full.from_father.clear();
+  levels_.clear();
+  levels_.push_back(std::move(full));
+  for (auto& [id, level] : top_) level = 0;
+  start_new_visible_map();
+}
+
+void CekfBackend::full_state(VectorXd& x, MatrixXd& p, std::vector<int>& ids) const {
+  const Level f = collapse();
+  x = f.x;
+  p = f.p;
+  ids = f.members;
+}
+
+}  // namespace wallslam::filters

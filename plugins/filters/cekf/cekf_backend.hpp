@@ -1,0 +1,108 @@
+#pragma once
+// The compressed EKF (Guivant & Nebot 2001) with the map as a chain of local
+// maps (paper §II, ALGORITHMS §1).
+//
+// The visible map A (the pose and the points seen lately) is updated as an
+// EKF of its own; the effect on everything else (B) accumulates in Phi, Psi
+// and theta, of A's size. When A grows past a limit it is frozen into a local
+// map and a new visible map begins with only the pose; each map keeps the
+// matrices of its own active period, which relate it to its father. A point
+// from down the chain is brought up one level at a time (single-feature
+// move-up, paper eq. 1-3): at each level
+//     x_i  = x_i0 + P_iA0 theta,   P_Ai = Phi P_A0i,   P_ii = P_ii0 - P_iA0 Psi P_A0i,
+//     Phi' = [Phi 0; -P_iA0 Psi I],  Psi' = [Psi 0; 0 0],  theta' = [theta; 0],
+// as if the point had been in A since the level began. A global update
+// collapses the chain, level by level, into the full state:
+//     X_B = X_B0 + P_BA0 theta,  P_AB = Phi P_A0B,  P_BB = P_BB0 - P_BA0 Psi P_A0B.
+// Per update the cost is that of A, whatever the size of the map.
+
+#include <algorithm>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "information_sum.hpp"
+#include "wallslam/map/filter_backend.hpp"
+
+namespace wallslam::filters {
+
+struct CekfOptions {
+  int visible_map_max_points = 80;  // freeze the visible map beyond this many points
+  int max_chain_depth = 12;         // local maps below the visible map before a global update
+};
+
+class CekfBackend : public map::FilterBackend {
+ public:
+  explicit CekfBackend(CekfOptions options = {}) : options_(options) {}
+
+  void reset(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov) override;
+  void predict(const Eigen::Vector3d& delta, const Eigen::Matrix3d& delta_cov) override;
+  Eigen::Vector3d pose() const override { return visible().x.head<3>(); }
+  Eigen::Matrix3d pose_cov() const override { return visible().p.topLeftCorner<3, 3>(); }
+  map::Vec2 point(int id) const override;
+  Eigen::Matrix2d point_cov(int id) const override;
+  bool has_point(int id) const override { return top_.count(id) > 0; }
+  bool is_current(int id) const override;
+  std::vector<int> point_ids() const override;
+  void activate(const std::vector<int>& ids) override;
+  Eigen::MatrixXd innovation_cov(const std::vector<int>& ids, const Eigen::MatrixXd& h,
+                                 const Eigen::MatrixXd& r) const override;
+  bool update(const std::vector<int>& ids, const Eigen::VectorXd& innovation, const Eigen::MatrixXd& h,
+              const Eigen::MatrixXd& r) override;
+  std::vector<int> add_points(const std::vector<map::Vec2>& means, const Eigen::MatrixXd& g_pose,
+                              const Eigen::MatrixXd& c, map::InitMethod method, double large_variance) override;
+  void extend_point(int id, int anchor, double s) override;
+  void global_update() override;
+  int chain_depth() const override { return static_cast<int>(levels_.size()) - 1; }
+  int point_level(int id) const override { return static_cast<int>(levels_.size() - 1 - top_.at(id)); }
+  int global_updates() const override { return global_updates_; }
+  // One map holding everything, or the full map under an empty visible map.
+  bool complete() const override {
+    return levels_.size() == 1 || (chain_depth() == 1 && visible().members.empty() && visible().info.is_zero());
+  }
+  std::size_t state_size() const override;
+  void full_state(Eigen::VectorXd& x, Eigen::MatrixXd& p, std::vector<int>& ids) const override;
+
+  // Freezes the visible map into a local map and starts a new one with the
+  // pose (done by itself when the visible map outgrows its limit).
+  void start_new_visible_map();
+  int visible_points() const { return static_cast<int>(visible().members.size()); }
+  int moved_up() const { return moved_up_; }
+  int max_chain_depth_seen() const { return max_depth_seen_; }
+  int visible_maps_started() const { return visible_maps_; }
+
+ private:
+  struct Level {
+    std::vector<int> members;                 // point ids, in state order after the pose
+    std::unordered_map<int, Eigen::Index> at; // point id -> offset in x
+    std::unordered_set<int> from_father;      // members that were in the father's map (moved up)
+    Eigen::VectorXd x;                        // pose and members, as of this level's time
+    Eigen::MatrixXd p;
+    // Of this level's active period: Phi, and the information Psi, theta
+    // (in extended precision, see information_sum.hpp).
+    Eigen::MatrixXd phi;
+    InformationSum info;
+    Eigen::Index size() const { return x.size(); }
+  };
+
+  Level& visible() { return levels_.back(); }
+  const Level& visible() const { return levels_.back(); }
+  // P_{i, A0}: point i (in `father`) against `level`'s states at its start.
+  Eigen::MatrixXd initial_rows(const Level& father, int id, const Level& level) const;
+  void move_up(int id);
+  void bring_into(std::size_t k, int id);
+  void append(Level& level, int id, const map::Vec2& x, const Eigen::MatrixXd& p_col, const Eigen::Matrix2d& p_ii,
+              const Eigen::MatrixXd& phi_row, bool from_father);
+  std::vector<Eigen::Index> state_indices(const Level& level, const std::vector<int>& ids) const;
+  void maybe_freeze();
+  // The whole state at the current time, from the chain (the global update).
+  Level collapse() const;
+
+  CekfOptions options_;
+  std::vector<Level> levels_;            // oldest first; the last is the visible map
+  std::unordered_map<int, std::size_t> top_;  // point id -> highest level holding it
+  int next_id_ = 0;
+  int global_updates_ = 0, moved_up_ = 0, max_depth_seen_ = 0, visible_maps_ = 1;
+  long steps_ = 0;
+};
+
+}  // namespace wallslam::filters

@@ -1,0 +1,25 @@
+#pragma once
+// The pictures of a map: walls (real ends marked), the estimated path, and,
+// when known, the survey walls of the world and the true path. The same
+// scene is drawn as a PNG (OpenCV) and as an SVG (text), so both agree.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "wallslam/map/map_file.hpp"
+
+namespace wallslam::sinks {
+
+struct MapScene {
+  map::MapFile map;
+  std::vector<Eigen::Vector2d> path, truth;
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> survey;  // world walls
+  bool covariance = false;  // draw 2-sigma ellipses of the points
+  double px_per_m = 4.0;
+};
+
+void write_map_png(const MapScene& scene, const std::string& file);
+void write_map_svg(const MapScene& scene, const std::string& file);
+
+}  // namespace wallslam::sinks

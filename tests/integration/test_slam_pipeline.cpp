@@ -1,0 +1,81 @@
+// The SLAM pipeline end to end on the small simulated yard: it maps the
+// walls and tracks the robot far better than dead reckoning, the compressed
+// filter gives the EKF's trajectory, and equal runs give equal bytes.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "test_support.hpp"
+
+using namespace wallslam::test;
+
+namespace {
+
+struct SlamRun {
+  nlohmann::json metrics;
+  std::filesystem::path dir;
+};
+
+SlamRun run_slam(const TempDir& dir, const std::string& name, const std::vector<std::string>& sets = {}) {
+  std::vector<std::string> args = {"run", (share_dir() / "pipelines/slam_sim.yaml").string(),
+                                   "--var", "WORLD=../worlds/test_yard.yaml",
+                                   "--var", "ROUTE=../worlds/test_yard_route.yaml",
+                                   "--var", "SEED=4",
+                                   "--out", (dir / name).string(), "-q"};
+  for (const auto& s : sets) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  const auto r = run_cli(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return {nlohmann::json::parse(read_file(dir / name / "metrics.json")), dir / name};
+}
+
+nlohmann::json eval(const std::filesystem::path& est, const std::filesystem::path& gt, const std::string& align) {
+  const auto r = run_cli({"eval", "--est", est.string(), "--gt", gt.string(), "--align", align});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
+}  // namespace
+
+TEST(SlamPipeline, MapsTheYardAndBeatsDeadReckoning) {
+  TempDir dir("slam_yard");
+  const SlamRun run = run_slam(dir, "cekf");
+  const auto slam = run.metrics["nodes"]["slam"]["counters"];
+  EXPECT_GE(slam["walls"].get<int>(), 8);   // the shed (4) and the L-shaped workshop (6), most of them
+  EXPECT_GT(slam["wall_updates"].get<int>(), 1000);
+  EXPECT_GT(slam["endpoint_updates"].get<int>(), 100);
+  EXPECT_EQ(slam["failed_updates"].get<int>(), 0);
+  const double slam_ate = eval(run.dir / "slam.tum", run.dir / "ground_truth.tum", "none")["ate_rmse_m"];
+  const double dr_ate = eval(run.dir / "dead_reckoning.tum", run.dir / "ground_truth.tum", "first")["ate_rmse_m"];
+  EXPECT_LT(slam_ate, 0.25);
+  EXPECT_LT(slam_ate, 0.5 * dr_ate);
+  // The map file is complete and readable.
+  const auto map = nlohmann::json::parse(read_file(run.dir / "map.json"));
+  EXPECT_EQ(map["format"], "wallslam-map");
+  EXPECT_TRUE(map["complete"].get<bool>());
+  EXPECT_EQ(map["walls"].size(), slam["walls"].get<std::size_t>());
+  EXPECT_TRUE(std::filesystem::exists(run.dir / "map.png"));
+  EXPECT_TRUE(std::filesystem::exists(run.dir / "map.svg"));
+}
+
+TEST(SlamPipeline, CompressedFilterGivesTheEkfTrajectory) {
+  TempDir dir("slam_ekf_cekf");
+  // A small visible map, so that the chain of local maps is used.
+  const SlamRun c = run_slam(dir, "cekf", {"slam.params.visible_map_max_walls=3"});
+  const SlamRun e = run_slam(dir, "ekf", {"slam.plugin=ekf"});
+  EXPECT_GE(c.metrics["nodes"]["slam"]["counters"]["max_chain_depth"].get<int>(), 3);
+  EXPECT_GT(c.metrics["nodes"]["slam"]["counters"]["moved_up"].get<int>(), 10);
+  // Same poses to the last printed digit (1e-6 m, 1e-9 in the quaternion).
+  EXPECT_EQ(read_file(c.dir / "slam.tum"), read_file(e.dir / "slam.tum"));
+}
+
+TEST(SlamPipeline, EqualRunsGiveEqualBytes) {
+  TempDir dir("slam_determinism");
+  const SlamRun a = run_slam(dir, "a");
+  const SlamRun b = run_slam(dir, "b");
+  for (const char* f : {"slam.tum", "map.json", "map.svg", "slam_cov.csv", "ground_truth.tum"})
+    EXPECT_EQ(read_file(a.dir / f), read_file(b.dir / f)) << f;
+}
