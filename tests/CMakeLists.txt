@@ -25,7 +25,7 @@ gtest_discover_tests(wallslam_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT
 file(GLOB INTEGRATION_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp")
 add_executable(wallslam_integration_tests ${INTEGRATION_TESTS})
 target_link_libraries(wallslam_integration_tests PRIVATE wallslam_test_support wallslam::mrpt
-  GTest::gtest_main)
+  wallslam::ekf wallslam::cekf GTest::gtest_main)
 add_dependencies(wallslam_integration_tests wallslam)
 gtest_discover_tests(wallslam_integration_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600 LABELS integration)
@@ -49,7 +49,7 @@ foreach(src IN LISTS BENCHMARKS)
   add_executable(${name} "${src}")
   target_include_directories(${name} PRIVATE bench)
   target_link_libraries(${name} PRIVATE wallslam_test_support wallslam::sim wallslam::walls wallslam::endpoints
-    wallslam::dead_reckoning wallslam_bench_support benchmark::benchmark)
+    wallslam::dead_reckoning wallslam::ekf wallslam::cekf wallslam_bench_support benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE ${TEST_DEFINITIONS})
   # Benchmarks run in full by hand; the suite only checks they start and finish.
   add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.001 --benchmark_filter=.)

@@ -2,12 +2,16 @@
 
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "wallslam/error.hpp"
 #include "wallslam/eval/consistency.hpp"
+#include "wallslam/eval/map_metrics.hpp"
+#include "wallslam/map/map_file.hpp"
+#include "world.hpp"
 #include "wallslam/eval/trajectory.hpp"
 #include "wallslam/io/tum.hpp"
 #include "wallslam/strings.hpp"
@@ -18,6 +22,9 @@ namespace {
 
 struct EvalArgs {
   std::vector<std::string> increments, nees_runs;
+  std::string map, world, landmarks, gt_mrpt_path;
+  double gt_period = 0.1;
+  int gt_offset = 0;
   std::string cov_file = "slam_cov.csv";
   std::string est, gt, align = "se2", relations;
   double segment = 10.0, max_dt = 0.05;
@@ -90,13 +97,68 @@ int run_nees(const EvalArgs& a) {
   return kExitOk;
 }
 
+// An MRPT robot path file (x y z yaw pitch roll per line, no times), timed
+// to the estimate: row k at the estimate's first time + (k - offset) * period.
+std::vector<core::io::StampedPose> read_mrpt_path(const std::string& file, double t0, double period, int offset) {
+  std::ifstream in(file);
+  if (!in) throw core::InputError(core::SourceLocation(file), "cannot read the robot path");
+  std::vector<core::io::StampedPose> out;
+  std::string line;
+  int number = 0, row = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '%') continue;
+    std::istringstream ss(line);
+    double v[6];
+    for (double& x : v)
+      if (!(ss >> x))
+        throw core::InputError(core::SourceLocation(file, number), "expected 6 numbers: x y z yaw pitch roll");
+    out.push_back(core::io::StampedPose::from_euler(t0 + (row - offset) * period, v[0], v[1], v[2], v[3], v[4], v[5]));
+    ++row;
+  }
+  return out;
+}
+
+void map_metrics(const EvalArgs& a, const std::vector<core::io::StampedPose>& gt, nlohmann::ordered_json& j) {
+  const map::MapFile m = map::read_map_file(a.map);
+  if (!a.landmarks.empty()) {
+    const auto lm = eval::landmark_metrics(m, eval::read_mrpt_landmarks(a.landmarks));
+    j["landmarks_matched"] = lm.matched;
+    j["landmarks_missing"] = lm.missing;
+    j["landmark_err_mean_m"] = lm.err_mean;
+    j["landmark_err_rmse_m"] = lm.err_rmse;
+    j["landmark_err_max_m"] = lm.err_max;
+  }
+  if (!a.world.empty()) {
+    const sim::World world = sim::load_world(a.world);
+    std::vector<geometry::Polygon> obstacles;
+    for (const auto& b : world.buildings) obstacles.push_back(b.footprint);
+    // Where the robot looked from: the true path, one pose a metre.
+    std::vector<Eigen::Vector3d> path;
+    for (const auto& p : gt)
+      if (path.empty() || (Eigen::Vector2d(p.x, p.y) - path.back().head<2>()).norm() >= 1.0)
+        path.emplace_back(p.x, p.y, p.yaw());
+    const auto s = eval::survey_metrics(m, world.survey_walls(), obstacles, path);
+    j["map_walls"] = s.map_walls;
+    j["map_walls_on_survey"] = s.matched_walls;
+    j["map_real_ends"] = s.real_ends;
+    j["map_endpoint_err_median_m"] = s.endpoint_err_median;
+    j["map_endpoint_err_p90_m"] = s.endpoint_err_p90;
+    j["survey_length_seen_m"] = s.seen_length;
+    j["map_coverage_frac"] = s.coverage();
+  }
+}
+
 int run(const EvalArgs& a) {
   if (!a.increments.empty()) return run_increments(a);
   if (!a.nees_runs.empty()) return run_nees(a);
   nlohmann::ordered_json j;
-  const auto est = core::io::read_tum(a.est);
-  if (!a.gt.empty()) {
-    const auto gt = core::io::read_tum(a.gt);
+  const auto est = a.est.empty() ? std::vector<core::io::StampedPose>() : core::io::read_tum(a.est);
+  std::vector<core::io::StampedPose> gt;
+  if (!a.gt.empty()) gt = core::io::read_tum(a.gt);
+  if (!a.gt_mrpt_path.empty() && !est.empty()) gt = read_mrpt_path(a.gt_mrpt_path, est.front().t, a.gt_period, a.gt_offset);
+  if (!gt.empty() && !est.empty()) {
     auto pairs = eval::associate(est, gt, a.max_dt);
     if (pairs.empty())
       throw core::InputError(core::SourceLocation(a.est), "no pose has a ground-truth pose within " +
@@ -117,6 +179,7 @@ int run(const EvalArgs& a) {
     j["rpe_trans_per_m"] = rpe.trans_per_m;
     j["rpe_rot_deg_per_m"] = rpe.rot_deg_per_m;
   }
+  if (!a.map.empty()) map_metrics(a, gt, j);
   if (!a.relations.empty()) {
     const auto rel = eval::relation_error(est, eval::read_relations(a.relations));
     j["relations_used"] = rel.used;
@@ -146,13 +209,29 @@ CommandFn add_eval_command(CLI::App& app) {
   cmd->add_option("--gt", args->gt, "Ground-truth trajectory (TUM)")->check(CLI::ExistingFile);
   cmd->add_option("--align", args->align, "Alignment before ATE: none, first or se2")
       ->check(CLI::IsMember({"none", "first", "se2"}));
+  cmd->add_option("--gt-mrpt-path", args->gt_mrpt_path,
+                  "Ground truth as an MRPT robot path file (x y z yaw pitch roll per line), timed by --gt-period")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--gt-period", args->gt_period, "Seconds between the lines of --gt-mrpt-path")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--gt-offset", args->gt_offset, "Lines of --gt-mrpt-path before the estimate's first pose");
+  cmd->add_option("--map", args->map, "Map file (map.json) to evaluate")->check(CLI::ExistingFile);
+  cmd->add_option("--world", args->world, "World file: the map against its survey walls (seen from --gt)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--landmarks", args->landmarks, "True landmarks (MRPT ground-truth file): the map's landmarks against them")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--relations", args->relations, "Relations file (t1 t2 x y z roll pitch yaw)")->check(CLI::ExistingFile);
   cmd->add_option("--segment", args->segment, "Segment length of the relative pose error (m)")->check(CLI::PositiveNumber);
   cmd->add_option("--max-dt", args->max_dt, "Largest time difference of matched poses (s)")->check(CLI::PositiveNumber);
   cmd->callback([cmd, args] {
     if (!args->increments.empty() || !args->nees_runs.empty()) return;
+    if (!args->map.empty()) {
+      if (args->world.empty() && args->landmarks.empty())
+        throw CLI::ValidationError("--map", "give what to compare the map with (--world or --landmarks)");
+      return;
+    }
     if (args->est.empty()) throw CLI::ValidationError("--est", "give the estimated trajectory (--est)");
-    if (args->gt.empty() && args->relations.empty())
+    if (args->gt.empty() && args->gt_mrpt_path.empty() && args->relations.empty())
       throw CLI::ValidationError("--gt or --relations", "give a ground truth (--gt) or relations (--relations)");
   });
   return [args] { return run(*args); };

@@ -26,6 +26,7 @@ MapFile map_from_message(const core::msgs::map_t& m) {
     q.cov << p.cov[0], p.cov[1], p.cov[1], p.cov[2];
     q.landmark = p.kind == core::msgs::map_point_t::KIND_LANDMARK;
     q.level = p.level;
+    q.label = p.label;
     index[p.id] = static_cast<int>(f.points.size());
     f.points.push_back(q);
   }
@@ -61,6 +62,7 @@ std::string map_to_json(const MapFile& f) {
     q["cov"] = {p.cov(0, 0), p.cov(0, 1), p.cov(1, 1)};
     q["kind"] = p.landmark ? "landmark" : "wall_end";
     q["level"] = p.level;
+    if (p.label >= 0) q["label"] = p.label;
     points.push_back(q);
   }
   j["points"] = points;
@@ -135,6 +137,7 @@ static MapFile map_from_json(const nlohmann::json& j, const std::filesystem::pat
     q.cov << c[0].get<double>(), c[1].get<double>(), c[1].get<double>(), c[2].get<double>();
     q.landmark = p.value("kind", "wall_end") == "landmark";
     q.level = p.value("level", 0);
+    q.label = p.value("label", -1);
     f.points.push_back(q);
   }
   const auto& walls = member(j, "walls", "top level", file);

@@ -447,6 +447,8 @@ msgs::map_t WallSlam::map_message(int64_t utime) const {
   m.global_updates = backend_->global_updates();
   std::unordered_map<int, bool> is_landmark;
   for (int p : landmark_points_) is_landmark[p] = true;
+  std::unordered_map<int, int> landmark_label;  // point id -> sensor id
+  for (const auto& [sensor_id, point] : landmarks_) landmark_label[point] = sensor_id;
   for (int id : backend_->point_ids()) {
     msgs::map_point_t p{};
     p.id = id;
@@ -458,6 +460,8 @@ msgs::map_t WallSlam::map_message(int64_t utime) const {
     p.cov[1] = c(0, 1);
     p.cov[2] = c(1, 1);
     p.kind = is_landmark.count(id) ? msgs::map_point_t::KIND_LANDMARK : msgs::map_point_t::KIND_WALL_END;
+    auto label = landmark_label.find(id);
+    p.label = label == landmark_label.end() ? -1 : label->second;
     p.level = backend_->point_level(id);
     m.points.push_back(p);
   }

@@ -18,8 +18,7 @@ void CekfBackend::reset(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov)
   Level vm;
   vm.x = pose;
   vm.p = cov;
-  vm.phi = MatrixXd::Identity(3, 3);
-  vm.info.set_zero(3);
+  vm.tracks = false;
   levels_.push_back(std::move(vm));
   steps_ = 0;
 }
@@ -34,7 +33,7 @@ void CekfBackend::predict(const Eigen::Vector3d& delta, const Eigen::Matrix3d& d
   a.p.bottomLeftCorner(n - 3, 3) = cross.transpose();
   a.p.topLeftCorner<3, 3>() = s.j_pose * a.p.topLeftCorner<3, 3>() * s.j_pose.transpose() + s.noise;
   // Phi = J Phi, J being the identity on the points.
-  a.phi.topRows(3) = (s.j_pose * a.phi.topRows(3)).eval();
+  if (a.tracks) a.phi.topRows(3) = (s.j_pose * a.phi.topRows(3)).eval();
   ++steps_;
 }
 
@@ -102,22 +101,26 @@ MatrixXd CekfBackend::initial_rows(const Level& father, int id, const Level& lev
   return rows;
 }
 
-void CekfBackend::append(Level& level, int id, const map::Vec2& x, const MatrixXd& p_col, const Eigen::Matrix2d& p_ii,
-                         const MatrixXd& phi_row, bool from_father) {
-  const Index n = level.size();
-  level.x.conservativeResize(n + 2);
-  level.x.segment<2>(n) = x;
-  level.p.conservativeResize(n + 2, n + 2);
-  level.p.block(0, n, n, 2) = p_col;
-  level.p.block(n, 0, 2, n) = p_col.transpose();
-  level.p.block<2, 2>(n, n) = p_ii;
-  level.phi.conservativeResize(n + 2, n + 2);
-  level.phi.block(0, n, n, 2).setZero();
-  level.phi.block(n, 0, 2, n + 2) = phi_row;
-  level.info.grow(n + 2);
-  level.members.push_back(id);
-  level.at[id] = n;
-  if (from_father) level.from_father.insert(id);
+void CekfBackend::append(Level& level, const std::vector<int>& ids, const VectorXd& x, const MatrixXd& p_cols,
+                         const MatrixXd& p_block, const MatrixXd& phi_rows, bool from_father) {
+  const Index n = level.size(), k = x.size();
+  level.x.conservativeResize(n + k);
+  level.x.tail(k) = x;
+  level.p.conservativeResize(n + k, n + k);
+  level.p.topRightCorner(n, k) = p_cols;
+  level.p.bottomLeftCorner(k, n) = p_cols.transpose();
+  level.p.bottomRightCorner(k, k) = p_block;
+  if (level.tracks) {
+    level.phi.conservativeResize(n + k, n + k);
+    level.phi.topRightCorner(n, k).setZero();
+    level.phi.bottomRows(k) = phi_rows;
+    level.info.grow(n + k);
+  }
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    level.members.push_back(ids[i]);
+    level.at[ids[i]] = n + 2 * static_cast<Index>(i);
+    if (from_father) level.from_father.insert(ids[i]);
+  }
 }
 
 void CekfBackend::bring_into(std::size_t k, int id) {
@@ -133,7 +136,7 @@ void CekfBackend::bring_into(std::size_t k, int id) {
       (father.p.block<2, 2>(fi, fi).cast<long double>() - r0_psi * r0e.transpose()).cast<double>();
   MatrixXd phi_row(2, level.size() + 2);
   phi_row << -r0_psi.cast<double>(), MatrixXd::Identity(2, 2);
-  append(level, id, x, p_col, p_ii, phi_row, true);
+  append(level, {id}, x, p_col, p_ii, phi_row, true);
 }
 
 void CekfBackend::move_up(int id) {
@@ -181,7 +184,6 @@ bool CekfBackend::update(const std::vector<int>& ids, const VectorXd& innovation
   for (int id : ids)
     if (!is_current(id)) throw std::logic_error("cekf: update on a point not in the visible map");
   const auto idx = state_indices(a, ids);
-  const MatrixXd h_phi = h * a.phi(idx, Eigen::all);        // m x n
   const MatrixXd pht = a.p(Eigen::all, idx) * h.transpose();  // n x m
   const MatrixXd s = h * pht(idx, Eigen::all) + r;
   const Eigen::LLT<MatrixXd> llt(s);
@@ -189,21 +191,20 @@ bool CekfBackend::update(const std::vector<int>& ids, const VectorXd& innovation
     report("step " + std::to_string(steps_) + ": innovation covariance not positive definite; update skipped");
     return false;
   }
-  // Psi and theta with Phi as it was before this update.
-  const MatrixXd s_inv_h_phi = llt.solve(h_phi);         // m x n
-  a.info.add(h_phi, s_inv_h_phi, innovation);
   const MatrixXd w = llt.solve(pht.transpose()).transpose();  // n x m
-  a.phi.noalias() -= w * h_phi;
+  if (a.tracks) {
+    // Psi and theta with Phi as it was before this update.
+    const MatrixXd h_phi = h * a.phi(idx, Eigen::all);  // m x n
+    const MatrixXd s_inv_h_phi = llt.solve(h_phi);      // m x n
+    a.info.add(h_phi, s_inv_h_phi, innovation);
+    a.phi.noalias() -= w * h_phi;
+  }
   a.x.noalias() += w * innovation;
   a.x(2) = geometry::wrap_angle(a.x(2));
   a.p.noalias() -= w * pht.transpose();
   map::symmetrize(a.p);
-  for (Index i : idx)
-    if (!(a.p(i, i) > 0)) {
-      report("step " + std::to_string(steps_) + ": covariance lost positive definiteness (visible state " +
-             std::to_string(i) + ")");
-      break;
-    }
+  if (const auto bad = map::negative_variance(a.p, idx))
+    report("step " + std::to_string(steps_) + ": covariance lost positive definiteness (visible state " + std::to_string(*bad) + ")");
   return true;
 }
 
@@ -218,7 +219,7 @@ std::vector<int> CekfBackend::add_points(const std::vector<map::Vec2>& means, co
   switch (method) {
     case map::InitMethod::Full:
       cross = g_pose * a.p.topRows(3);
-      phi_rows = g_pose * a.phi.topRows(3);  // so that P_new,B = G P_pose,B
+      if (a.tracks) phi_rows = g_pose * a.phi.topRows(3);  // so that P_new,B = G P_pose,B
       block = g_pose * a.p.topLeftCorner<3, 3>() * g_pose.transpose() + c;
       break;
     case map::InitMethod::Paper:
@@ -229,21 +230,18 @@ std::vector<int> CekfBackend::add_points(const std::vector<map::Vec2>& means, co
       block = large_variance * MatrixXd::Identity(k, k);
       break;
   }
+  // The new points as a block: against A (cross), among themselves (block),
+  // and their rows of Phi (new points are the identity on themselves).
   std::vector<int> ids;
+  VectorXd x(k);
   for (Index i = 0; i < k / 2; ++i) {
-    const int id = next_id_++;
-    ids.push_back(id);
-    // Each new point against A and the new points added before it.
-    const Index m = a.size();
-    MatrixXd col(m, 2);
-    col.topRows(n) = cross.middleRows<2>(2 * i).transpose();
-    col.bottomRows(m - n) = block.block(0, 2 * i, 2 * i, 2);
-    MatrixXd phi_row = MatrixXd::Zero(2, m + 2);
-    phi_row.leftCols(n) = phi_rows.middleRows<2>(2 * i);
-    phi_row.rightCols<2>().setIdentity();
-    append(a, id, means[static_cast<std::size_t>(i)], col, block.block<2, 2>(2 * i, 2 * i), phi_row, false);
-    top_[id] = levels_.size() - 1;
+    ids.push_back(next_id_++);
+    x.segment<2>(2 * i) = means[static_cast<std::size_t>(i)];
+    top_[ids.back()] = levels_.size() - 1;
   }
+  MatrixXd phi_new(k, n + k);
+  phi_new << phi_rows, MatrixXd::Identity(k, k);
+  append(a, ids, x, cross.transpose(), block, phi_new, false);
   return ids;
 }
 
@@ -259,8 +257,10 @@ void CekfBackend::extend_point(int id, int anchor, double s) {
   const MatrixXd cols = (1 - s) * l.p.middleCols<2>(a) + s * l.p.middleCols<2>(i);
   l.p.middleCols<2>(i) = cols;
   map::symmetrize(l.p);
-  const MatrixXd phi_rows = (1 - s) * l.phi.middleRows<2>(a) + s * l.phi.middleRows<2>(i);
-  l.phi.middleRows<2>(i) = phi_rows;
+  if (l.tracks) {
+    const MatrixXd phi_rows = (1 - s) * l.phi.middleRows<2>(a) + s * l.phi.middleRows<2>(i);
+    l.phi.middleRows<2>(i) = phi_rows;
+  }
 }
 
 CekfBackend::Level CekfBackend::collapse() const {
@@ -313,8 +313,9 @@ void CekfBackend::global_update() {
   ++global_updates_;
   if (levels_.size() == 1) return;
   Level full = collapse();
-  full.phi = MatrixXd::Identity(full.size(), full.size());
-  full.info.set_zero(full.size());
+  full.tracks = false;
+  full.phi.resize(0, 0);
+  full.info.set_zero(0);
   full.from_father.clear();
   levels_.clear();
   levels_.push_back(std::move(full));

@@ -78,7 +78,10 @@ class CekfBackend : public map::FilterBackend {
     Eigen::VectorXd x;                        // pose and members, as of this level's time
     Eigen::MatrixXd p;
     // Of this level's active period: Phi, and the information Psi, theta
-    // (in extended precision, see information_sum.hpp).
+    // (in extended precision, see information_sum.hpp). The bottom map has
+    // no father to relate to and keeps none (`tracks` false): while it is
+    // the visible map the filter is a plain EKF.
+    bool tracks = true;
     Eigen::MatrixXd phi;
     InformationSum info;
     Eigen::Index size() const { return x.size(); }
@@ -90,8 +93,10 @@ class CekfBackend : public map::FilterBackend {
   Eigen::MatrixXd initial_rows(const Level& father, int id, const Level& level) const;
   void move_up(int id);
   void bring_into(std::size_t k, int id);
-  void append(Level& level, int id, const map::Vec2& x, const Eigen::MatrixXd& p_col, const Eigen::Matrix2d& p_ii,
-              const Eigen::MatrixXd& phi_row, bool from_father);
+  // Adds points `ids` (2 states each) to a level: their means, covariance
+  // against the level's states and among themselves, and rows of Phi.
+  void append(Level& level, const std::vector<int>& ids, const Eigen::VectorXd& x, const Eigen::MatrixXd& p_cols,
+              const Eigen::MatrixXd& p_block, const Eigen::MatrixXd& phi_rows, bool from_father);
   std::vector<Eigen::Index> state_indices(const Level& level, const std::vector<int>& ids) const;
   void maybe_freeze();
   // The whole state at the current time, from the chain (the global update).

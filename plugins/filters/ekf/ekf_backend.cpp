@@ -66,12 +66,8 @@ bool EkfBackend::update(const std::vector<int>& ids, const Eigen::VectorXd& inno
   x_(2) = geometry::wrap_angle(x_(2));
   p_.noalias() -= w * pht.transpose();
   map::symmetrize(p_);
-  for (Eigen::Index i : idx)
-    if (!(p_(i, i) > 0)) {
-      report("step " + std::to_string(steps_) + ": covariance lost positive definiteness (state " +
-             std::to_string(i) + ")");
-      break;
-    }
+  if (const auto bad = map::negative_variance(p_, idx))
+    report("step " + std::to_string(steps_) + ": covariance lost positive definiteness (state " + std::to_string(*bad) + ")");
   return true;
 }
 

@@ -1,6 +1,7 @@
 // odometry_inertial: odometry + inertial dead reckoning with pitch and roll
 // (see README.md and ALGORITHMS §4-5).
 
+#include <cmath>
 #include <deque>
 #include <fstream>
 #include <memory>
@@ -37,6 +38,8 @@ class OdometryInertial : public Node {
     s.param("radius_straight", 20.0, "m", "Turning radius above which odometry heading is trusted").min(1e-3);
     s.param("distance_per_m", 4.0e-4, "m^2/m", "Variance of the odometry distance per metre");
     s.param("lateral_per_m", 1.0e-4, "m^2/m", "Variance of sideways slip per metre");
+    s.param("step_sigma_xy", 0.0, "m", "Translation noise (1 sigma, x and y) of every increment, moving or not").min(0);
+    s.param("step_sigma_theta_deg", 0.0, "deg", "Heading noise (1 sigma) of every increment, moving or not").min(0);
     s.param("slope_correction", true, "", "Project odometry onto the horizontal and its turns onto the vertical with pitch/roll");
     s.param("imu_timeout", 0.3, "s", "No IMU sample for this long is an outage").min(0.01);
     s.param("max_wait", 0.5, "s", "How long a scan waits for later samples before it is extrapolated").min(0);
@@ -70,6 +73,8 @@ class OdometryInertial : public Node {
     noise_.radius_straight = p.get_double("radius_straight");
     noise_.distance_per_m = p.get_double("distance_per_m");
     noise_.lateral_per_m = p.get_double("lateral_per_m");
+    step_var_xy_ = std::pow(p.get_double("step_sigma_xy"), 2);
+    step_var_theta_ = std::pow(geometry::deg2rad(p.get_double("step_sigma_theta_deg")), 2);
     slope_correction_ = p.get_bool("slope_correction");
     imu_timeout_us_ = static_cast<int64_t>(p.get_double("imu_timeout") * 1e6);
     max_wait_us_ = static_cast<int64_t>(p.get_double("max_wait") * 1e6);
@@ -252,8 +257,9 @@ class OdometryInertial : public Node {
       ctx_.metrics().fault("extrapolated", "scan at " + std::to_string(t) +
                                                " us is newer than the sensor data; extrapolated");
     }
-    const ArcMotion arc =
+    ArcMotion arc =
         arc_motion(distance, h.dtheta, var_distance, h.variance, noise_.lateral_per_m * std::abs(distance));
+    arc.covariance += Eigen::Vector3d(step_var_xy_, step_var_xy_, step_var_theta_).asDiagonal();
     out.prev_utime = t0;
     out.dx = arc.dx;
     out.dy = arc.dy;
@@ -325,6 +331,7 @@ class OdometryInertial : public Node {
   bool slope_correction_ = true, imu_wired_ = false;
   int64_t imu_timeout_us_ = 0, max_wait_us_ = 0;
   double odometry_gap_s_ = 0.3;
+  double step_var_xy_ = 0, step_var_theta_ = 0;
 
   OdometryBuffer odometry_;
   InertialIntegrator integrator_;

@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -16,17 +17,33 @@ namespace wallslam::core::io {
 class Canvas {
  public:
   // Covers [xmin, xmax] x [ymin, ymax] at `px_per_m`, with a margin in pixels.
+  // A site too large for `px_per_m` (a diverged estimate, say) is drawn at
+  // a smaller scale, at most kMaxSide pixels a side; a non-finite extent
+  // falls back to a 10 m square.
+  static constexpr double kMaxSide = 6000;
   Canvas(double xmin, double ymin, double xmax, double ymax, double px_per_m, int margin = 40,
          cv::Scalar background = {255, 255, 255})
-      : xmin_(xmin), ymax_(ymax), scale_(px_per_m), margin_(margin) {
-    const int w = static_cast<int>(std::ceil((xmax - xmin) * px_per_m)) + 2 * margin;
-    const int h = static_cast<int>(std::ceil((ymax - ymin) * px_per_m)) + 2 * margin;
+      : margin_(margin) {
+    if (!std::isfinite(xmin) || !std::isfinite(xmax) || !std::isfinite(ymin) || !std::isfinite(ymax) ||
+        xmax <= xmin || ymax <= ymin) {
+      xmin = ymin = -5;
+      xmax = ymax = 5;
+    }
+    const double span = std::max(xmax - xmin, ymax - ymin);
+    scale_ = std::min(px_per_m, kMaxSide / span);
+    xmin_ = xmin;
+    ymax_ = ymax;
+    const int w = static_cast<int>(std::ceil((xmax - xmin) * scale_)) + 2 * margin;
+    const int h = static_cast<int>(std::ceil((ymax - ymin) * scale_)) + 2 * margin;
     image_ = cv::Mat(h, w, CV_8UC3, background);
   }
 
+  // Pixel of a point; far-off (or non-finite) points are pinned just
+  // outside the picture, so that lines towards them are still clipped right.
   cv::Point px(double x, double y) const {
-    return {static_cast<int>(std::lround((x - xmin_) * scale_)) + margin_,
-            static_cast<int>(std::lround((ymax_ - y) * scale_)) + margin_};
+    auto pin = [](double v) { return std::isfinite(v) ? std::clamp(v, -1e5, 1e5) : -1e5; };
+    return {static_cast<int>(std::lround(pin((x - xmin_) * scale_))) + margin_,
+            static_cast<int>(std::lround(pin((ymax_ - y) * scale_))) + margin_};
   }
   cv::Point px(const Eigen::Vector2d& p) const { return px(p.x(), p.y()); }
   double scale() const { return scale_; }

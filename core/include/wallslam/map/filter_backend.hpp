@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,11 @@ class FilterBackend {
 
 // Makes a matrix exactly symmetric, in place (no temporary).
 void symmetrize(Eigen::MatrixXd& m);
+
+// The first of the states `idx` whose variance has gone negative (beyond
+// rounding), if any; a variance of exactly zero (a state fixed by
+// definition, like the first pose) is fine.
+std::optional<Eigen::Index> negative_variance(const Eigen::MatrixXd& p, const std::vector<Eigen::Index>& idx);
 
 // The pose composition and its Jacobians (shared by both backends).
 struct PoseStep {

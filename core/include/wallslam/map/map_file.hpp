@@ -4,7 +4,7 @@
 //
 // {"format": "wallslam-map", "version": 1, "utime": ..., "complete": true,
 //  "chain_depth": 1, "global_updates": 3,
-//  "points": [{"id": 7, "x": .., "y": .., "cov": [xx, xy, yy], "kind": "wall_end", "level": 0}, ...],
+//  "points": [{"id": 7, "x": .., "y": .., "cov": [xx, xy, yy], "kind": "wall_end", "level": 0[, "label": 3]}, ...],
 //  "walls":  [{"id": 0, "points": [i, j], "end_real": [true, false], "observations": 12}, ...]}
 
 #include <Eigen/Core>
@@ -22,6 +22,7 @@ struct MapFilePoint {
   Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
   bool landmark = false;
   int level = 0;
+  int label = -1;  // landmarks: the sensor's id for it
 };
 
 struct MapFileWall {

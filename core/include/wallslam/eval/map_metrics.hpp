@@ -1,0 +1,54 @@
+#pragma once
+// How good a map is against the truth: wall maps against a world's survey
+// walls (which of them the robot could see, which the map has, and how far
+// its corners are from the real ones), and landmark maps against the true
+// landmark positions.
+
+#include <filesystem>
+#include <vector>
+
+#include "wallslam/geometry/polygon.hpp"
+#include "wallslam/map/map_file.hpp"
+
+namespace wallslam::eval {
+
+struct SurveyOptions {
+  double sample_step = 0.25;      // m along the survey walls
+  double max_range = 40.0;        // m: what the laser reaches
+  double fov = 3.14159265358979;  // rad, centred on the heading
+  double coverage_distance = 0.3; // m: a survey sample within this of a map wall is mapped
+  double match_angle = 0.175;     // rad (10 deg): a map wall this parallel to a survey wall...
+  double match_distance = 1.0;    // m: ...and this close to its line is that wall
+};
+
+struct SurveyMetrics {
+  std::size_t map_walls = 0, matched_walls = 0;   // map walls lying on some survey wall
+  std::size_t real_ends = 0;                      // real ends of matched walls, measured
+  double endpoint_err_median = 0, endpoint_err_p90 = 0;  // to the survey wall's nearest corner
+  double seen_length = 0;                         // m of survey wall the path could see
+  double mapped_length = 0;                       // m of that within coverage_distance of a map wall
+  double coverage() const { return seen_length > 0 ? mapped_length / seen_length : 0.0; }
+};
+
+// `survey`: the survey walls; `obstacles`: footprints that block the view
+// (buildings); `path`: poses (x, y, heading) the robot saw from; an empty
+// path counts every survey wall as seen.
+SurveyMetrics survey_metrics(const map::MapFile& map, const std::vector<geometry::Segment>& survey,
+                             const std::vector<geometry::Polygon>& obstacles,
+                             const std::vector<Eigen::Vector3d>& path, const SurveyOptions& options = {});
+
+struct LandmarkTruth {
+  int id = -1;
+  Eigen::Vector2d xy = Eigen::Vector2d::Zero();
+};
+// MRPT's landmark ground-truth files (kf-slam_demo_ground_truth.txt): one
+// landmark per line, x y z first and its id last. Throws core::InputError.
+std::vector<LandmarkTruth> read_mrpt_landmarks(const std::filesystem::path& file);
+
+struct LandmarkMetrics {
+  std::size_t matched = 0, missing = 0;  // true landmarks found in the map by label, or not
+  double err_mean = 0, err_rmse = 0, err_max = 0;
+};
+LandmarkMetrics landmark_metrics(const map::MapFile& map, const std::vector<LandmarkTruth>& truth);
+
+}  // namespace wallslam::eval

@@ -1,0 +1,163 @@
+#include "wallslam/eval/map_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <unordered_map>
+
+#include "wallslam/error.hpp"
+#include "wallslam/geometry/angles.hpp"
+
+namespace wallslam::eval {
+
+using geometry::Segment;
+using geometry::Vec2;
+
+namespace {
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(pos);
+  const double f = pos - static_cast<double>(i);
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+double line_angle_diff(const Vec2& u, const Vec2& v) {
+  // Undirected: walls have no orientation.
+  const double a = std::abs(geometry::angle_diff(std::atan2(u.y(), u.x()), std::atan2(v.y(), v.x())));
+  return std::min(a, geometry::kPi - a);
+}
+
+// Whether the survey point can be seen from `pose` (range, field of view,
+// line of sight past the obstacles; the wall's own building is allowed to
+// end the ray at the point).
+bool visible(const Vec2& p, const Eigen::Vector3d& pose, const std::vector<geometry::Polygon>& obstacles,
+             const SurveyOptions& o) {
+  const Vec2 from = pose.head<2>();
+  const Vec2 d = p - from;
+  const double r = d.norm();
+  if (r > o.max_range || r < 0.1) return false;
+  if (std::abs(geometry::angle_diff(std::atan2(d.y(), d.x()), pose.z())) > o.fov / 2) return false;
+  // Stop just short of the point so its own wall does not hide it.
+  const Segment ray{from, from + d * ((r - 0.05) / r)};
+  for (const auto& poly : obstacles)
+    for (const auto& e : geometry::polygon_edges(poly))
+      if (geometry::segments_intersect(ray, e)) return false;
+  return true;
+}
+
+}  // namespace
+
+SurveyMetrics survey_metrics(const map::MapFile& map, const std::vector<Segment>& survey,
+                             const std::vector<geometry::Polygon>& obstacles,
+                             const std::vector<Eigen::Vector3d>& path, const SurveyOptions& o) {
+  SurveyMetrics m;
+  std::vector<Segment> walls;
+  for (const auto& w : map.walls)
+    if (!map.points[static_cast<std::size_t>(w.points[0])].landmark) walls.push_back({map.end(w, 0), map.end(w, 1)});
+  m.map_walls = walls.size();
+
+  // Each map wall against the survey wall it lies on.
+  std::vector<double> end_errors;
+  for (std::size_t k = 0; k < map.walls.size(); ++k) {
+    const auto& w = map.walls[k];
+    const Vec2 a = map.end(w, 0), b = map.end(w, 1);
+    if ((b - a).norm() < 1e-6) continue;
+    const Segment* best = nullptr;
+    double best_d = o.match_distance;
+    for (const auto& s : survey) {
+      if (line_angle_diff(b - a, s.b - s.a) > o.match_angle) continue;
+      const Vec2 u = (s.b - s.a).normalized(), n(-u.y(), u.x());
+      const double da = std::abs(n.dot(a - s.a)), db = std::abs(n.dot(b - s.a));
+      // The extents must overlap along the survey wall.
+      const double ta = u.dot(a - s.a), tb = u.dot(b - s.a), len = s.length();
+      if (std::max(ta, tb) < 0 || std::min(ta, tb) > len) continue;
+      const double d = 0.5 * (da + db);
+      if (d < best_d) {
+        best_d = d;
+        best = &s;
+      }
+    }
+    if (!best) continue;
+    ++m.matched_walls;
+    for (int e = 0; e < 2; ++e) {
+      if (!w.end_real[e]) continue;
+      const Vec2 p = map.end(w, e);
+      end_errors.push_back(std::min((p - best->a).norm(), (p - best->b).norm()));
+    }
+  }
+  m.real_ends = end_errors.size();
+  m.endpoint_err_median = quantile(end_errors, 0.5);
+  m.endpoint_err_p90 = quantile(end_errors, 0.9);
+
+  // Coverage of the survey wall length the path could see.
+  for (const auto& s : survey) {
+    const int n = std::max(1, static_cast<int>(std::ceil(s.length() / o.sample_step)));
+    const double piece = s.length() / n;
+    for (int i = 0; i < n; ++i) {
+      const Vec2 p = s.a + (s.b - s.a) * ((i + 0.5) / n);
+      bool seen = path.empty();
+      for (std::size_t k = 0; k < path.size() && !seen; ++k) seen = visible(p, path[k], obstacles, o);
+      if (!seen) continue;
+      m.seen_length += piece;
+      for (const auto& w : walls)
+        if (geometry::point_segment_distance(p, w) <= o.coverage_distance &&
+            line_angle_diff(w.b - w.a, s.b - s.a) <= o.match_angle) {
+          m.mapped_length += piece;
+          break;
+        }
+    }
+  }
+  return m;
+}
+
+std::vector<LandmarkTruth> read_mrpt_landmarks(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw core::InputError(core::SourceLocation(file.string()), "cannot read the landmark ground truth");
+  std::vector<LandmarkTruth> out;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '%') continue;
+    std::istringstream ss(line);
+    std::vector<double> v;
+    double x;
+    while (ss >> x) v.push_back(x);
+    if (!ss.eof() || v.size() < 4)
+      throw core::InputError(core::SourceLocation(file.string(), number),
+                             "expected numbers: x y z ... id (a landmark ground-truth line)");
+    out.push_back({static_cast<int>(std::lround(v.back())), {v[0], v[1]}});
+  }
+  return out;
+}
+
+LandmarkMetrics landmark_metrics(const map::MapFile& map, const std::vector<LandmarkTruth>& truth) {
+  std::unordered_map<int, Vec2> by_label;
+  for (const auto& p : map.points)
+    if (p.landmark && p.label >= 0) by_label[p.label] = p.xy;
+  LandmarkMetrics m;
+  double sum = 0, sum2 = 0;
+  for (const auto& t : truth) {
+    auto it = by_label.find(t.id);
+    if (it == by_label.end()) {
+      ++m.missing;
+      continue;
+    }
+    const double e = (it->second - t.xy).norm();
+    ++m.matched;
+    sum += e;
+    sum2 += e * e;
+    m.err_max = std::max(m.err_max, e);
+  }
+  if (m.matched) {
+    m.err_mean = sum / static_cast<double>(m.matched);
+    m.err_rmse = std::sqrt(sum2 / static_cast<double>(m.matched));
+  }
+  return m;
+}
+
+}  // namespace wallslam::eval
