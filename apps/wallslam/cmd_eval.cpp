@@ -147,6 +147,8 @@ void map_metrics(const EvalArgs& a, const std::vector<core::io::StampedPose>& gt
     j["map_endpoint_err_p90_m"] = s.endpoint_err_p90;
     j["survey_length_seen_m"] = s.seen_length;
     j["map_coverage_frac"] = s.coverage();
+    j["survey_length_in_range_m"] = s.in_range_length;
+    j["map_coverage_in_range_frac"] = s.in_range_coverage();
   }
 }
 

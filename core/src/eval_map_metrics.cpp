@@ -31,22 +31,24 @@ double line_angle_diff(const Vec2& u, const Vec2& v) {
   return std::min(a, geometry::kPi - a);
 }
 
-// Whether the survey point can be seen from `pose` (range, field of view,
-// line of sight past the obstacles; the wall's own building is allowed to
-// end the ray at the point).
-bool visible(const Vec2& p, const Eigen::Vector3d& pose, const std::vector<geometry::Polygon>& obstacles,
-             const SurveyOptions& o) {
+// How well `pose` sees the survey point p on a wall of direction `along`:
+// 0 not at all (range, field of view, line of sight past the obstacles; the
+// wall's own building may end the ray at the point), 1 in view, 2 in view
+// and sampled densely enough to show a line.
+int view(const Vec2& p, const Vec2& along, const Eigen::Vector3d& pose, const std::vector<geometry::Polygon>& obstacles,
+         const SurveyOptions& o) {
   const Vec2 from = pose.head<2>();
   const Vec2 d = p - from;
   const double r = d.norm();
-  if (r > o.max_range || r < 0.1) return false;
-  if (std::abs(geometry::angle_diff(std::atan2(d.y(), d.x()), pose.z())) > o.fov / 2) return false;
-  // Stop just short of the point so its own wall does not hide it.
+  if (r > o.max_range || r < 0.1) return 0;
+  if (std::abs(geometry::angle_diff(std::atan2(d.y(), d.x()), pose.z())) > o.fov / 2) return 0;
   const Segment ray{from, from + d * ((r - 0.05) / r)};
   for (const auto& poly : obstacles)
     for (const auto& e : geometry::polygon_edges(poly))
-      if (geometry::segments_intersect(ray, e)) return false;
-  return true;
+      if (geometry::segments_intersect(ray, e)) return 0;
+  // Beams r * spacing apart across the ray land 1/sin(grazing) further apart on the wall.
+  const double grazing = std::abs(geometry::cross(along.normalized(), d / r));
+  return r * o.beam_spacing <= o.max_point_spacing * grazing ? 2 : 1;
 }
 
 }  // namespace
@@ -99,16 +101,21 @@ SurveyMetrics survey_metrics(const map::MapFile& map, const std::vector<Segment>
     const double piece = s.length() / n;
     for (int i = 0; i < n; ++i) {
       const Vec2 p = s.a + (s.b - s.a) * ((i + 0.5) / n);
-      bool seen = path.empty();
-      for (std::size_t k = 0; k < path.size() && !seen; ++k) seen = visible(p, path[k], obstacles, o);
-      if (!seen) continue;
-      m.seen_length += piece;
+      int best = path.empty() ? 2 : 0;
+      for (std::size_t k = 0; k < path.size() && best < 2; ++k) best = std::max(best, view(p, s.b - s.a, path[k], obstacles, o));
+      if (best == 0) continue;
+      bool mapped = false;
       for (const auto& w : walls)
         if (geometry::point_segment_distance(p, w) <= o.coverage_distance &&
             line_angle_diff(w.b - w.a, s.b - s.a) <= o.match_angle) {
-          m.mapped_length += piece;
+          mapped = true;
           break;
         }
+      m.in_range_length += piece;
+      if (mapped) m.in_range_mapped += piece;
+      if (best < 2) continue;
+      m.seen_length += piece;
+      if (mapped) m.mapped_length += piece;
     }
   }
   return m;

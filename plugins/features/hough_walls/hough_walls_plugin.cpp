@@ -38,6 +38,9 @@ class HoughWalls : public Node {
     s.param("confirm_scans", 4, "", "Scans a new wall is tracked before the filter may add it").min(1);
     s.param("confirm_motion", 0.2, "m", "Travel needed while it is tracked").min(0);
     s.param("confirm_rho", 0.10, "m", "Largest drift of its world-frame distance over those scans").min(0);
+    s.param("confirm_rho_per_m", 0.03, "m/m",
+            "Drift allowed on top of confirm_rho per metre travelled meanwhile (odometry error; the ground "
+            "seen on a slope drifts by a good fraction of the travel)").min(0);
     s.param("confirm_alpha_deg", 3.0, "deg", "Largest drift of its world-frame angle").min(0);
     s.param("track_rho_window", 0.3, "m", "Tracked walls: search window in distance").min(0.01);
     s.param("track_alpha_window_deg", 4.0, "deg", "Tracked walls: search window in angle").min(0.1);
@@ -76,6 +79,7 @@ class HoughWalls : public Node {
     o.confirm_scans = static_cast<int>(p.get_int("confirm_scans"));
     o.confirm_motion = p.get_double("confirm_motion");
     o.confirm_rho = p.get_double("confirm_rho");
+    o.confirm_rho_per_m = p.get_double("confirm_rho_per_m");
     o.confirm_alpha = geometry::deg2rad(p.get_double("confirm_alpha_deg"));
     o.track_rho_window = p.get_double("track_rho_window");
     o.track_alpha_window = geometry::deg2rad(p.get_double("track_alpha_window_deg"));

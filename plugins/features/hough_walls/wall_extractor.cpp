@@ -140,7 +140,8 @@ bool WallExtractor::stable_in_world(const Track& t) const {
     a_min = std::min(a_min, da);
     a_max = std::max(a_max, da);
   }
-  return rho_max - rho_min <= options_.confirm_rho && a_max - a_min <= options_.confirm_alpha;
+  return rho_max - rho_min <= options_.confirm_rho + options_.confirm_rho_per_m * travelled &&
+         a_max - a_min <= options_.confirm_alpha;
 }
 
 // Whether every beam between two pieces of a line sees something in front

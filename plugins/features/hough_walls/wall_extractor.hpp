@@ -44,6 +44,7 @@ struct ExtractorOptions {
   double confirm_motion = 0.2;   // ...over which the robot travelled this (or turned 0.1 rad)
   int confirm_window = 12;       // sightings remembered for the test
   double confirm_rho = 0.10;     // m, spread of the world-frame line over the track
+  double confirm_rho_per_m = 0.03;  // m per m travelled over the track, on top
   double confirm_alpha = 0.05;   // rad
   // Searches for known walls
   double track_rho_window = 0.3;   // m

@@ -113,7 +113,8 @@ class OdometryInertial : public Node {
     m.count("extrapolated", extrapolated_);
     m.count("imu_outage_scans", imu_outage_scans_);
     m.count("odometry_gap_scans", gap_scans_);
-    if (scans_ > 1) m.set("mean_odometry_weight", weight_sum_ / double(scans_ - 1));
+    if (weights_ > 0) m.set("mean_odometry_weight", weight_sum_ / double(weights_));
+    if (imu_wired_ && !imu_seen_) m.count("imu_never_seen", 1);
     if (calibration_out_) {
       calibration_.close();
       calibration_out_->commit();
@@ -122,9 +123,15 @@ class OdometryInertial : public Node {
 
  private:
   void on_odometry(const msgs::odometry_t& m) {
+    const int64_t previous = odometry_.empty() ? 0 : odometry_.newest_utime();
     if (!odometry_.add(m.utime, {m.x, m.y, m.theta})) {
       ctx_.metrics().fault("odometry_out_of_order", "odometry reading not newer than the last; dropped");
       return;
+    }
+    if (previous > 0) {
+      // The usual interval, slow to follow a gap.
+      const double dt = (m.utime - previous) * 1e-6;
+      odometry_interval_s_ = odometry_interval_s_ > 0 ? 0.95 * odometry_interval_s_ + 0.05 * std::min(dt, 2 * odometry_interval_s_) : dt;
     }
     newest_data_ = std::max(newest_data_, m.utime);
     try_process();
@@ -141,6 +148,7 @@ class OdometryInertial : public Node {
       integrator_.reset();
     }
     last_imu_ = m.utime;
+    imu_seen_ = true;
     integrator_.add(m.utime, {m.gyro[0], m.gyro[1], m.gyro[2]}, m.pitch, m.roll);
     tilt_.add(m.utime, m.pitch, m.roll);
     newest_data_ = std::max(newest_data_, m.utime);
@@ -160,6 +168,8 @@ class OdometryInertial : public Node {
 
   bool imu_covers(int64_t t) const {
     if (!imu_wired_ || mode_ == "odometry_only") return true;
+    // A log without an inertial unit: odometry only, after a short wait.
+    if (!imu_seen_) return newest_data_ - t > imu_timeout_us_;
     if (!integrator_.empty() && integrator_.newest_utime() >= t) return true;
     // An outage: the IMU has been silent while other data moved on.
     return newest_data_ - std::max(last_imu_, t) > imu_timeout_us_;
@@ -233,7 +243,9 @@ class OdometryInertial : public Node {
     const double gap = odometry_.largest_gap(t0, t);
     double var_distance = noise_.distance_per_m * std::abs(distance);
     double var_odometry = odometry_heading_variance(noise_, distance, dtheta_o);
-    if (gap > odometry_gap_s_) {
+    // A gap is missing data: longer than the threshold and than a few of
+    // the odometry's usual intervals (logs at a few hertz are not gaps).
+    if (gap > std::max(odometry_gap_s_, 3.0 * odometry_interval_s_)) {
       // Unseen motion over the gap: as much as the base can do in it.
       out.flags |= msgs::motion_t::FLAG_ODOMETRY_GAP;
       ++gap_scans_;
@@ -247,7 +259,7 @@ class OdometryInertial : public Node {
     if (dtheta_i) {
       if (mode_ == "fused") h = fuse_heading(dtheta_o, var_odometry, *dtheta_i, var_inertial);
       else if (mode_ == "inertial_heading") h = {*dtheta_i, var_inertial, 0.0};
-    } else if (imu_wired_ && mode_ != "odometry_only") {
+    } else if (imu_wired_ && imu_seen_ && mode_ != "odometry_only") {
       out.flags |= msgs::motion_t::FLAG_IMU_OUTAGE;
       ++imu_outage_scans_;
     }
@@ -266,6 +278,7 @@ class OdometryInertial : public Node {
     out.dtheta = arc.dtheta;
     out.odometry_weight = h.odometry_weight;
     weight_sum_ += h.odometry_weight;
+    ++weights_;
     publish(out, {arc.dx, arc.dy, arc.dtheta}, arc.covariance);
     write_calibration(t0, t, dt, distance, dtheta_o, dtheta_i, h, var_odometry, var_inertial);
     const int64_t keep = t0 - 1000000;
@@ -345,6 +358,9 @@ class OdometryInertial : public Node {
   Eigen::Matrix3d pose_cov_ = Eigen::Matrix3d::Zero();
   int64_t scans_ = 0, extrapolated_ = 0, imu_outage_scans_ = 0, gap_scans_ = 0;
   double weight_sum_ = 0;
+  int64_t weights_ = 0;
+  bool imu_seen_ = false;
+  double odometry_interval_s_ = 0;  // running average of the intervals between readings
   std::unique_ptr<io::AtomicOutput> calibration_out_;
   std::ofstream calibration_;
 };

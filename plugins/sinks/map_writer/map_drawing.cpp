@@ -58,6 +58,11 @@ const cv::Scalar kSurvey{170, 170, 170}, kTruth{0, 0, 0}, kPath{40, 40, 220}, kW
 void write_map_png(const MapScene& s, const std::string& file) {
   const Extent e = extent_of(s);
   core::io::Canvas canvas(e.xmin, e.ymin, e.xmax, e.ymax, s.px_per_m, 60);
+  for (const auto& p : s.scan_points) {
+    const cv::Point q = canvas.px(p);
+    if (q.x >= 0 && q.y >= 0 && q.x < canvas.image().cols && q.y < canvas.image().rows)
+      canvas.image().at<cv::Vec3b>(q) = cv::Vec3b(200, 160, 120);
+  }
   for (const auto& [a, b] : s.survey) canvas.dashed(a, b, kSurvey, 2, 1.0);
   if (s.truth.size() > 1) canvas.polyline(s.truth, kTruth, 1);
   if (s.path.size() > 1) canvas.polyline(s.path, kPath, 1);
@@ -83,6 +88,7 @@ void write_map_png(const MapScene& s, const std::string& file) {
   if (!s.path.empty()) legend("estimated path", kPath);
   if (!s.truth.empty()) legend("true path", kTruth);
   if (!s.survey.empty()) legend("survey walls", kSurvey);
+  if (!s.scan_points.empty()) legend("laser points", {200, 160, 120});
   canvas.scale_bar();
   canvas.write(file);
 }

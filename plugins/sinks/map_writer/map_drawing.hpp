@@ -14,6 +14,7 @@ namespace wallslam::sinks {
 struct MapScene {
   map::MapFile map;
   std::vector<Eigen::Vector2d> path, truth;
+  std::vector<Eigen::Vector2d> scan_points;  // raw laser points at the estimated poses
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> survey;  // world walls
   bool covariance = false;  // draw 2-sigma ellipses of the points
   double px_per_m = 4.0;

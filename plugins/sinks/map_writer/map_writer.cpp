@@ -1,6 +1,8 @@
 // map_writer: the filter's last map as map.json, map.png and map.svg (see
 // README.md).
 
+#include <cmath>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -31,9 +33,11 @@ class MapWriter : public Node {
              "first: move the map and path so that the first pose is the ground truth's at that time");
     s.param("covariance", false, "", "Draw 2-sigma ellipses of the map points");
     s.param("px_per_m", 4.0, "px/m", "Scale of the PNG and SVG").range(0.1, 100);
+    s.param("scan_every", 2, "scans", "With `scan` wired: draw the points of every n-th scan at its estimated pose").min(1);
     s.subscribes_port<msgs::map_t>("map", "The filter's map (the last one received is written)");
     s.subscribes_port<msgs::pose_t>("pose", "Estimated poses", false);
     s.subscribes_port<msgs::ground_truth_t>("ground_truth", "True poses", false);
+    s.subscribes_port<msgs::laser_scan_t>("scan", "Laser scans, drawn as points under the map", false);
     return s;
   }
 
@@ -44,6 +48,10 @@ class MapWriter : public Node {
     });
     ctx.subscribe<msgs::ground_truth_t>("ground_truth", [this](const msgs::ground_truth_t& m) {
       truth_.push_back({m.utime, Pose2{m.x, m.y, m.yaw}});
+    });
+    const int every = static_cast<int>(ctx.params().get_int("scan_every"));
+    ctx.subscribe<msgs::laser_scan_t>("scan", [this, every](const msgs::laser_scan_t& m) {
+      if (scans_seen_++ % every == 0) scans_[m.utime] = scan_points(m);
     });
   }
 
@@ -63,7 +71,13 @@ class MapWriter : public Node {
       const Eigen::Matrix2d r = Eigen::Rotation2Dd(t.theta).toRotationMatrix();
       q.cov = r * q.cov * r.transpose();
     }
-    for (const auto& s : path_) scene.path.push_back(t.transform(s.pose.position()));
+    for (const auto& s : path_) {
+      scene.path.push_back(t.transform(s.pose.position()));
+      auto scan = scans_.find(s.utime);
+      if (scan == scans_.end()) continue;
+      const Pose2 at = t.compose(s.pose);
+      for (const auto& q : scan->second) scene.scan_points.push_back(at.transform(q));
+    }
     for (const auto& s : truth_) scene.truth.push_back(s.pose.position());
     if (!p.get_string("world").empty())
       for (const auto& w : sim::load_world(p.get_string("world")).survey_walls()) scene.survey.push_back({w.a, w.b});
@@ -79,6 +93,19 @@ class MapWriter : public Node {
     int64_t utime;
     Pose2 pose;
   };
+
+  // The points of a scan in the robot frame (planar, valid ranges only).
+  static std::vector<Eigen::Vector2d> scan_points(const msgs::laser_scan_t& m) {
+    std::vector<Eigen::Vector2d> out;
+    const Pose2 mount{m.sensor_pose[0], m.sensor_pose[1], m.sensor_pose[3]};
+    for (int i = 0; i < m.nranges; ++i) {
+      const double r = m.ranges[static_cast<std::size_t>(i)];
+      if (!std::isfinite(r) || r <= m.range_min || r >= m.range_max) continue;
+      const double a = m.angle_min + i * static_cast<double>(m.angle_increment);
+      out.push_back(mount.transform({r * std::cos(a), r * std::sin(a)}));
+    }
+    return out;
+  }
 
   template <class Writer>
   void write(const std::string& name, Writer&& writer) const {
@@ -99,6 +126,8 @@ class MapWriter : public Node {
   NodeContext& ctx_;
   std::optional<msgs::map_t> last_;
   std::vector<Stamped> path_, truth_;
+  std::map<int64_t, std::vector<Eigen::Vector2d>> scans_;  // by scan time, robot frame
+  int64_t scans_seen_ = 0;
 };
 
 }  // namespace wallslam::sinks

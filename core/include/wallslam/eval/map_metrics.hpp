@@ -17,6 +17,10 @@ struct SurveyOptions {
   double max_range = 40.0;        // m: what the laser reaches
   double fov = 3.14159265358979;  // rad, centred on the heading
   double coverage_distance = 0.3; // m: a survey sample within this of a map wall is mapped
+  // A wall is "seen" where the laser samples it densely enough to show a
+  // line: beams (this far apart) landing at most max_point_spacing apart.
+  double beam_spacing = 0.0174533;  // rad (1 deg)
+  double max_point_spacing = 0.3;   // m (the extractor's largest gap inside a wall)
   double match_angle = 0.175;     // rad (10 deg): a map wall this parallel to a survey wall...
   double match_distance = 1.0;    // m: ...and this close to its line is that wall
 };
@@ -25,9 +29,12 @@ struct SurveyMetrics {
   std::size_t map_walls = 0, matched_walls = 0;   // map walls lying on some survey wall
   std::size_t real_ends = 0;                      // real ends of matched walls, measured
   double endpoint_err_median = 0, endpoint_err_p90 = 0;  // to the survey wall's nearest corner
-  double seen_length = 0;                         // m of survey wall the path could see
+  double seen_length = 0;                         // m of survey wall the path saw resolved
   double mapped_length = 0;                       // m of that within coverage_distance of a map wall
+  double in_range_length = 0;                     // m in range and view at all (resolved or not)
+  double in_range_mapped = 0;
   double coverage() const { return seen_length > 0 ? mapped_length / seen_length : 0.0; }
+  double in_range_coverage() const { return in_range_length > 0 ? in_range_mapped / in_range_length : 0.0; }
 };
 
 // `survey`: the survey walls; `obstacles`: footprints that block the view

@@ -1,0 +1,45 @@
+# Wall SLAM on any MRPT rawlog with a 2-D laser and odometry (an IMU if it
+# has one): dead reckoning, walls by the range-weighted Hough transform with
+# the filter's prior, real ends, the compressed EKF, and the map, trajectory
+# and 3-D outputs.
+#   wallslam run share/pipelines/slam_rawlog.yaml --var RAWLOG=my.rawlog
+#   wallslam run share/pipelines/slam_rawlog.yaml --var RAWLOG=my.rawlog --set slam.plugin=ekf
+transport: memq://
+output_dir: ${OUT|out/slam_rawlog}
+nodes:
+  - name: source
+    plugin: rawlog_player
+    params: { file: "${RAWLOG}" }
+    publishes: { scan: SCAN, odometry: ODOM, imu: IMU }
+  - name: dead_reckoning
+    plugin: odometry_inertial
+    # Odometry noise of a typical wheeled base without an inertial unit (the
+    # defaults are fitted to the simulated skid-steer robot and its gyro).
+    params:
+      odometry_per_m: ${HEADING_VAR_PER_M|4.0e-4}
+      turn_straight: ${TURN_VAR|1.0e-3}
+      turn_sharp: ${TURN_VAR_SHARP|1.0e-2}
+      distance_per_m: ${DISTANCE_VAR_PER_M|2.0e-3}
+      lateral_per_m: ${LATERAL_VAR_PER_M|2.0e-3}
+    subscribes: { odometry: ODOM, imu: IMU, scan: SCAN }
+    publishes: { motion: MOTION, pose: DR_POSE }
+  - name: walls
+    plugin: hough_walls
+    subscribes: { scan: SCAN, motion: MOTION, prior: PRIOR }
+    publishes: { walls: WALL_LINES }
+  - name: endpoints
+    plugin: wall_endpoints
+    subscribes: { scan: SCAN, walls_in: WALL_LINES }
+    publishes: { walls: WALL_OBS }
+  - name: slam
+    plugin: ${FILTER|cekf}
+    subscribes: { motion: MOTION, walls: WALL_OBS }
+    publishes: { prior: PRIOR, pose: POSE, map: MAP }
+  - name: trajectory
+    plugin: trajectory_writer
+    params: { pose_file: slam.tum, covariance_file: slam_cov.csv }
+    subscribes: { pose: POSE, odometry: ODOM }
+  - name: map
+    plugin: map_writer
+    params: { px_per_m: 10 }
+    subscribes: { map: MAP, pose: POSE, scan: SCAN }
