@@ -17,7 +17,7 @@ target_compile_definitions(wallslam_test_support PUBLIC ${TEST_DEFINITIONS})
 file(GLOB UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(wallslam_unit_tests ${UNIT_TESTS})
 target_link_libraries(wallslam_unit_tests PRIVATE wallslam_test_support wallslam::mrpt wallslam::sim
-  wallslam::dead_reckoning wallslam::walls wallslam::endpoints wallslam::ekf wallslam::cekf
+  wallslam::dead_reckoning wallslam::walls wallslam::endpoints wallslam::ekf wallslam::cekf wallslam::explore
   GTest::gtest_main GTest::gmock yaml-cpp)
 add_dependencies(wallslam_unit_tests wallslam)
 gtest_discover_tests(wallslam_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
@@ -25,7 +25,8 @@ gtest_discover_tests(wallslam_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT
 file(GLOB INTEGRATION_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp")
 add_executable(wallslam_integration_tests ${INTEGRATION_TESTS})
 target_link_libraries(wallslam_integration_tests PRIVATE wallslam_test_support wallslam::mrpt
-  wallslam::ekf wallslam::cekf GTest::gtest_main)
+  wallslam::ekf wallslam::cekf GTest::gtest_main mrpt::opengl ${OCTOMAP_LIBRARIES})
+target_include_directories(wallslam_integration_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 add_dependencies(wallslam_integration_tests wallslam)
 gtest_discover_tests(wallslam_integration_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600 LABELS integration)

@@ -1,0 +1,7 @@
+add_library(wallslam_explore SHARED obstacle_memory.cpp avoidance.cpp fat_scan.cpp edge_frame.cpp choices.cpp
+  decision_machine.cpp explore_node.cpp edge_travel.cpp
+  explore_graph.cpp occupancy_grid.cpp frontiers.cpp)
+add_library(wallslam::explore ALIAS wallslam_explore)
+target_include_directories(wallslam_explore PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(wallslam_explore PUBLIC wallslam::core)
+install(TARGETS wallslam_explore LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,0 +1,53 @@
+#pragma once
+// Reactive obstacle avoidance (paper §VI): every remembered laser and sonar
+// return pushes the robot away along the line from it, with a magnitude
+// 1/r per point (an object's points grow like 1/r as it nears, so its push
+// grows like 1/r^2); laser returns weigh `laser_weight` times sonar ones.
+// A constant pull towards the goal balances the push of a wall at
+// `shell_radius`, so the robot keeps about that far from things while it
+// heads for the goal. The sum gives the heading to steer; the speed drops
+// as the heading error grows and as obstacles get close.
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace wallslam::explore {
+
+using Vec2 = Eigen::Vector2d;
+
+struct AvoidanceOptions {
+  double shell_radius = 0.9;    // m
+  double laser_weight = 5.0;
+  double sonar_weight = 1.0;
+  double beam_spacing = 0.0174533;  // rad between laser returns (sets the pull that balances a wall)
+  double ignore_beyond = 8.0;   // m: returns further away do not push
+  double min_radius = 0.2;      // m: closer returns count as this close
+  double max_speed = 0.8;       // m/s
+  double max_turn_rate = 0.8;   // rad/s
+  double turn_gain = 1.5;       // rad/s per rad of heading error
+  double slow_radius = 1.5;     // m: below this clearance the speed falls linearly to 0 at min_clearance
+  double min_clearance = 0.55;  // m from the robot's centre: stop going forward
+};
+
+struct Command {
+  double v = 0, w = 0;
+};
+
+class Avoidance {
+ public:
+  explicit Avoidance(AvoidanceOptions o = {}) : o_(o) {}
+  // The pull that balances a long straight wall at the shell radius.
+  double goal_pull() const;
+  // Push of the returns (robot frame), each vector pointing away from them.
+  Vec2 push(const std::vector<Vec2>& laser, const std::vector<Vec2>& sonar) const;
+  // Steering towards `goal` (robot frame) among the returns.
+  Command steer(const Vec2& goal, const std::vector<Vec2>& laser, const std::vector<Vec2>& sonar) const;
+  // Turning on the spot by `rate` (sign: direction), within the limits.
+  Command turn(double rate) const;
+  const AvoidanceOptions& options() const { return o_; }
+
+ private:
+  AvoidanceOptions o_;
+};
+
+}  // namespace wallslam::explore

@@ -1,0 +1,49 @@
+#pragma once
+// What is around the robot, all the way round: 360 one-degree bins of
+// obstacle points in the robot frame. The latest laser scan fills the bins
+// it covers (the front 181); points seen earlier are carried by the robot's
+// motion and keep the bins behind it, until the scan sees those bins again
+// or they fall out of `max_range` (paper §VI). One memory per sensor.
+
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "wallslam/geometry/pose2.hpp"
+
+namespace wallslam::explore {
+
+using Vec2 = Eigen::Vector2d;
+
+class ObstacleMemory {
+ public:
+  static constexpr int kBins = 360;
+  explicit ObstacleMemory(double max_range = 40.0) : max_range_(max_range) {}
+
+  // The robot moved by `delta` (in its previous frame): carry the points.
+  void move(const geometry::Pose2& delta);
+  // A new reading covering bearings [from, to] (rad, robot frame): those
+  // bins are replaced by `points` (robot frame; none = free).
+  void replace(double from, double to, const std::vector<Vec2>& points);
+  void clear_bin_range(double from, double to);
+
+  // Every remembered point (robot frame).
+  std::vector<Vec2> points() const;
+  // Whether the bins from `from` to `to` (rad) hold a point yet (a full
+  // turn has been seen once all of them have).
+  bool covered(double from, double to) const;
+  int covered_bins() const;
+
+ private:
+  static int bin_of(double bearing);
+  struct Bin {
+    bool seen = false;                   // a reading has covered it
+    std::optional<Vec2> point;           // nearest return in it
+  };
+  void put(const Vec2& p);
+  std::array<Bin, kBins> bins_{};
+  double max_range_;
+};
+
+}  // namespace wallslam::explore

@@ -1,0 +1,63 @@
+#pragma once
+// A 2-D occupancy grid in log-odds over the region to explore, built from
+// laser beams: cells a beam passes are more likely free, the cell it ends in
+// more likely occupied. Beams that return nothing (or hit the ground) clear
+// up to `free_range`. Cells hit often stay occupied: a wall seen at a grazing
+// angle is crossed by many beams that end beyond it. Used by the frontier explorer to find the border
+// between known-free and unknown space and to plan paths through free space.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "choices.hpp"
+
+namespace wallslam::explore {
+
+struct GridOptions {
+  double resolution = 0.5;   // m per cell
+  double hit = 0.85;         // log-odds added where a beam ends on something
+  double miss = -0.4;        // log-odds added where a beam passes
+  double clamp = 3.5;        // |log-odds| limit, so that cells can change again
+  double free_range = 10.0;  // m: beams clear at most this far
+  double occupied_above = 0.6;  // log-odds: occupied
+  double free_below = -0.6;     // log-odds: free
+  int sticky_hits = 3;          // a cell hit this often stays occupied (beams grazing a wall do not erase it)
+};
+
+struct Beam {
+  Vec2 from = Vec2::Zero(), to = Vec2::Zero();  // map frame
+  bool hit = false;  // ends on an obstacle (else: nothing seen up to `to`)
+};
+
+class OccupancyGrid {
+ public:
+  enum State : int8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
+  OccupancyGrid(const Region& area, GridOptions o = {});
+
+  void insert(const std::vector<Beam>& beams);
+  State state(int cx, int cy) const;
+  State state_at(const Vec2& p) const;
+  bool inside(int cx, int cy) const { return cx >= 0 && cy >= 0 && cx < nx_ && cy < ny_; }
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+  double resolution() const { return o_.resolution; }
+  Eigen::Vector2i cell(const Vec2& p) const;
+  Vec2 centre(int cx, int cy) const;
+  int index(int cx, int cy) const { return cy * nx_ + cx; }
+  // Whether the straight line from a to b keeps `clearance` (m) from every
+  // occupied cell.
+  bool line_clear(const Vec2& a, const Vec2& b, double clearance) const;
+  // Cells known free / occupied (for reports).
+  int count(State s) const;
+
+ private:
+  void add(int cx, int cy, double delta, bool hit);
+  GridOptions o_;
+  double x0_, y0_;
+  int nx_, ny_;
+  std::vector<float> logodds_;
+  std::vector<uint8_t> hits_;
+};
+
+}  // namespace wallslam::explore

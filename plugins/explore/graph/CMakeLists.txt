@@ -1,0 +1,1 @@
+add_wallslam_plugin(graph SOURCES graph_plugin.cpp LIBRARIES wallslam::explore)

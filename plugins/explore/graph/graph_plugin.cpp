@@ -1,0 +1,134 @@
+// graph: the paper's proposed explorer, decision points as a graph (see
+// README.md).
+
+#include "edge_travel.hpp"
+#include "explore_graph.hpp"
+#include "explore_node.hpp"
+#include "wallslam/registry.hpp"
+
+namespace wallslam::explore {
+
+class GraphExplorer : public ExploreNode {
+ public:
+  static core::PluginSpec spec() {
+    core::PluginSpec s("graph", core::PluginKind::Explore,
+                       "The paper's proposed explorer: decision points as nodes, driven edges as edges, open choices "
+                       "per node; plans through the graph to the nearest open choice, then drives home");
+    add_common_interface(s);
+    EdgeTravel::add_params(s);
+    s.param("merge_radius", 4.0, "m", "A decision this close to a known node is that node").min(0.5);
+    s.param("known_radius", 6.0, "m", "A choice ending this close to a known node leads somewhere known").min(0);
+    return s;
+  }
+
+  explicit GraphExplorer(core::NodeContext& ctx)
+      : ExploreNode(ctx), travel_(*this, EdgeTravel::gap_options(ctx.params())), graph_(graph_options(ctx.params())) {}
+
+ private:
+  static GraphOptions graph_options(const core::Params& p) {
+    GraphOptions g;
+    g.merge_radius = p.get_double("merge_radius");
+    g.known_radius = p.get_double("known_radius");
+    return g;
+  }
+
+  Action explore(const Pose2& pose) override {
+    if (target_ >= 0) return follow_route(pose);
+    std::vector<Vec2> world;
+    for (const auto& p : obstacles()) world.push_back(pose.transform(p));
+    EdgeTravel::Step s = travel_.step(pose, world);
+    if (!s.deciding) return s.action;
+    decision_trail_.push_back(pose.position());
+    node_ = graph_.visit(pose.position(), s.choices, node_);
+    return choose(pose);
+  }
+
+  // Here if this node has an open choice, else the nearest node that has.
+  Action choose(const Pose2& pose) {
+    if (take_open_choice(pose, node_)) return Action::drive(travel_.edge()->end());
+    const auto target = graph_.nearest_open(node_);
+    if (!target) return Action::finished();
+    route_ = graph_.route(node_, *target);
+    target_ = *target;
+    set_mode("to_open_choice");
+    forget_progress();
+    context().metrics().count("replans");
+    return follow_route(pose);
+  }
+
+  // Takes the node's first open choice in the order forward, left, right,
+  // back relative to the way the robot came.
+  bool take_open_choice(const Pose2& pose, int node) {
+    const auto& choices = graph_.node(node).choices;
+    for (Turn t : {Turn::Forward, Turn::Left, Turn::Right, Turn::Back})
+      for (std::size_t i = 0; i < choices.size(); ++i)
+        if (choices[i].open && choices[i].choice.turn == t) {
+          graph_.take(node, i);
+          travel_.take(pose, choices[i].choice);
+          context().metrics().count(std::string("turns.") + to_string(t));
+          return true;
+        }
+    return false;
+  }
+
+  Action follow_route(const Pose2& pose) {
+    while (!route_.empty() && (graph_.node(route_.front()).at - pose.position()).norm() < goal_radius()) {
+      node_ = route_.front();
+      route_.erase(route_.begin());
+    }
+    if (route_.empty()) {
+      target_ = -1;
+      return choose(pose);
+    }
+    if (stalled(20, 1.0) && !detouring_) {
+      if (auto d = detour(pose, graph_.node(route_.front()).at)) {
+        detour_ = *d;
+        detouring_ = true;
+        forget_progress();
+        context().metrics().count("detours");
+      }
+    }
+    if (detouring_) {
+      if ((detour_ - pose.position()).norm() > goal_radius() && !stalled(20, 1.0)) return Action::drive(detour_);
+      detouring_ = false;
+      forget_progress();
+    }
+    if (stalled(40, 1.0)) {
+      // The way there is blocked now: give the target's choices up.
+      context().metrics().count("unreachable_targets");
+      const auto& choices = graph_.node(target_).choices;
+      for (std::size_t i = 0; i < choices.size(); ++i) graph_.take(target_, i);
+      route_.clear();
+      target_ = -1;
+      forget_progress();
+      return choose(pose);
+    }
+    return Action::drive(graph_.node(route_.front()).at);
+  }
+
+  std::vector<Vec2> way_home(const Pose2& pose) const override {
+    if (node_ < 0 || graph_.nodes().empty()) return ExploreNode::way_home(pose);
+    std::vector<Vec2> out;
+    for (int n : graph_.route(node_, 0)) out.push_back(graph_.node(n).at);
+    return out.empty() ? ExploreNode::way_home(pose) : out;
+  }
+
+  std::vector<DecisionPoint> decision_points() const override {
+    std::vector<DecisionPoint> out;
+    for (const auto& n : graph_.nodes())
+      out.push_back({n.at, static_cast<int>(n.choices.size()), n.open_choices()});
+    return out;
+  }
+
+  EdgeTravel travel_;
+  ExploreGraph graph_;
+  int node_ = -1;      // the node the robot was last at
+  int target_ = -1;    // the node it is driving to through the graph
+  std::vector<int> route_;
+  Vec2 detour_ = Vec2::Zero();
+  bool detouring_ = false;
+};
+
+}  // namespace wallslam::explore
+
+WALLSLAM_PLUGIN(wallslam::explore::GraphExplorer)

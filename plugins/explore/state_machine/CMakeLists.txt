@@ -1,0 +1,1 @@
+add_wallslam_plugin(state_machine SOURCES state_machine_plugin.cpp LIBRARIES wallslam::explore)

@@ -1,0 +1,58 @@
+// state_machine: the paper's reactive explorer (see README.md).
+
+#include "decision_machine.hpp"
+#include "edge_travel.hpp"
+#include "explore_node.hpp"
+#include "wallslam/registry.hpp"
+
+namespace wallslam::explore {
+
+class StateMachineExplorer : public ExploreNode {
+ public:
+  static core::PluginSpec spec() {
+    core::PluginSpec s("state_machine", core::PluginKind::Explore,
+                       "The paper's explorer: fat scans, edges with gap watching, full turns at decision points and "
+                       "a 9-state stochastic decision machine favouring circuits of buildings");
+    add_common_interface(s);
+    EdgeTravel::add_params(s);
+    return s;
+  }
+
+  explicit StateMachineExplorer(core::NodeContext& ctx)
+      : ExploreNode(ctx), travel_(*this, EdgeTravel::gap_options(ctx.params())), machine_(ctx.seed()) {}
+
+ private:
+  Action explore(const Pose2& pose) override {
+    std::vector<Vec2> world;
+    for (const auto& p : obstacles()) world.push_back(pose.transform(p));
+    EdgeTravel::Step s = travel_.step(pose, world);
+    if (!s.deciding) return s.action;
+    decision_trail_.push_back(pose.position());
+    points_.push_back({pose.position(), static_cast<int>(s.choices.size()), 0});
+    std::vector<Turn> available;
+    for (const auto& c : s.choices) available.push_back(c.turn);
+    const int t = machine_.decide(available);
+    if (t < 0) {
+      context().metrics().count("dead_ends");
+      return Action::finished();  // nowhere to go
+    }
+    for (const auto& c : s.choices)
+      if (static_cast<int>(c.turn) == t) {
+        travel_.take(pose, c);
+        context().metrics().count(std::string("turns.") + to_string(c.turn));
+        break;
+      }
+    return Action::drive(travel_.edge()->end());
+  }
+
+  int decision_state() const override { return machine_.state(); }
+  std::vector<DecisionPoint> decision_points() const override { return points_; }
+
+  EdgeTravel travel_;
+  DecisionMachine machine_;
+  std::vector<DecisionPoint> points_;
+};
+
+}  // namespace wallslam::explore
+
+WALLSLAM_PLUGIN(wallslam::explore::StateMachineExplorer)
