@@ -149,6 +149,15 @@ void map_metrics(const EvalArgs& a, const std::vector<core::io::StampedPose>& gt
     j["map_coverage_frac"] = s.coverage();
     j["survey_length_in_range_m"] = s.in_range_length;
     j["map_coverage_in_range_frac"] = s.in_range_coverage();
+    // The same after moving the map onto the survey (its frame apart).
+    const geometry::Pose2 fit = eval::align_map_to_survey(m, world.survey_walls());
+    map::MapFile moved = m;
+    for (auto& q : moved.points) q.xy = fit.transform(q.xy);
+    const auto aligned = eval::survey_metrics(moved, world.survey_walls(), obstacles, path);
+    j["map_align_rotation_deg"] = fit.theta * 180 / M_PI;
+    j["map_align_shift_m"] = fit.position().norm();
+    j["map_endpoint_err_median_aligned_m"] = aligned.endpoint_err_median;
+    j["map_coverage_aligned_frac"] = aligned.coverage();
   }
 }
 

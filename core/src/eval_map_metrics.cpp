@@ -6,6 +6,8 @@
 #include <sstream>
 #include <unordered_map>
 
+#include <Eigen/Geometry>
+
 #include "wallslam/error.hpp"
 #include "wallslam/geometry/angles.hpp"
 
@@ -119,6 +121,57 @@ SurveyMetrics survey_metrics(const map::MapFile& map, const std::vector<Segment>
     }
   }
   return m;
+}
+
+geometry::Pose2 align_map_to_survey(const map::MapFile& map, const std::vector<Segment>& survey,
+                                    const SurveyOptions& o) {
+  // Samples along the map walls with their wall's direction.
+  std::vector<std::pair<Vec2, Vec2>> samples;
+  for (const auto& w : map.walls) {
+    const Vec2 a = map.end(w, 0), b = map.end(w, 1);
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / o.sample_step)));
+    for (int i = 0; i <= n; ++i) samples.push_back({a + (b - a) * (double(i) / n), b - a});
+  }
+  geometry::Pose2 total;
+  if (samples.size() < 3 || survey.empty()) return total;
+  constexpr int kIterations = 20;
+  for (int it = 0; it < kIterations; ++it) {
+    // Wide matches first (twice match_distance), the final ones within half
+    // of it; Cauchy weights, so that walls the survey does not have (cars,
+    // fences, the ground) pull little.
+    const double gate = o.match_distance * (0.5 + 1.5 * (kIterations - 1 - it) / (kIterations - 1));
+    constexpr double kScale = 0.2;  // m
+    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    int matched = 0;
+    for (const auto& [p0, dir0] : samples) {
+      const Vec2 p = total.transform(p0);
+      const Vec2 dir = Eigen::Rotation2Dd(total.theta) * dir0;
+      const Segment* best = nullptr;
+      double best_d = gate;
+      for (const auto& s : survey) {
+        if (line_angle_diff(dir, s.b - s.a) > o.match_angle) continue;
+        const double d = geometry::point_segment_distance(p, s);
+        if (d < best_d) {
+          best_d = d;
+          best = &s;
+        }
+      }
+      if (!best) continue;
+      const Vec2 u = (best->b - best->a).normalized(), n(-u.y(), u.x());
+      const double r = n.dot(p - best->a);
+      const Eigen::Vector3d J(n.dot(Vec2(-p.y(), p.x())), n.x(), n.y());
+      const double w = 1.0 / (1.0 + (r / kScale) * (r / kScale));
+      H += w * J * J.transpose();
+      g += w * J * r;
+      ++matched;
+    }
+    if (matched < 3) break;
+    const Eigen::Vector3d step = -(H + 1e-9 * Eigen::Matrix3d::Identity()).ldlt().solve(g);
+    total = geometry::Pose2{step(1), step(2), step(0)}.compose(total);
+    if (step.norm() < 1e-9) break;
+  }
+  return total;
 }
 
 std::vector<LandmarkTruth> read_mrpt_landmarks(const std::filesystem::path& file) {

@@ -10,8 +10,8 @@ seed: 5
 terrain:
   resolution: 0.25
   features:
-    - { type: ramp, from: [0, 8], to: [0, 24], rise: -3.2, edge: 4 }   # ~11 deg down going north
-    - { type: rough, region: [-70, -70, 70, 70], amplitude: 0.025, wavelength: 3, seed: 3 }
+    - { type: ramp, from: [0, 8], to: [0, 16], rise: -1.2, edge: 2 }   # ~9 deg down going north, across the site
+    - { type: rough, region: [-70, -70, 70, 70], amplitude: 0.012, wavelength: 4, seed: 3 }    # a worn parking lot
     - { type: hill, center: [-55, 55], radius: 6, height: 1.5 }
 buildings:
   - name: lab

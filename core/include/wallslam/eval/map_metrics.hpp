@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "wallslam/geometry/polygon.hpp"
+#include "wallslam/geometry/pose2.hpp"
 #include "wallslam/map/map_file.hpp"
 
 namespace wallslam::eval {
@@ -43,6 +44,14 @@ struct SurveyMetrics {
 SurveyMetrics survey_metrics(const map::MapFile& map, const std::vector<geometry::Segment>& survey,
                              const std::vector<geometry::Polygon>& obstacles,
                              const std::vector<Eigen::Vector3d>& path, const SurveyOptions& options = {});
+
+// The rigid motion that moves the map's walls onto the survey walls
+// (point-to-line ICP over points sampled along the map walls, each matched
+// to the nearest survey wall this close and parallel to it). A SLAM map's
+// frame is its own: an early heading error turns a map that is right in
+// itself; this measures the map apart from its frame.
+geometry::Pose2 align_map_to_survey(const map::MapFile& map, const std::vector<geometry::Segment>& survey,
+                                    const SurveyOptions& options = {});
 
 struct LandmarkTruth {
   int id = -1;
