@@ -43,3 +43,9 @@ nodes:
     plugin: map_writer
     params: { px_per_m: 10 }
     subscribes: { map: MAP, pose: POSE, scan: SCAN }
+  - name: scene
+    plugin: scene_writer
+    subscribes: { map: MAP, pose: POSE, scan: SCAN }
+  - name: octomap
+    plugin: octomap_builder
+    subscribes: { scan: SCAN, pose: POSE }

@@ -51,3 +51,10 @@ nodes:
       labels: [dead reckoning, SLAM]
       world: ${WORLD|../worlds/mock_town.yaml}
     subscribes: { ground_truth: GROUND_TRUTH, pose_a: DR_POSE, pose_b: POSE }
+  - name: scene
+    plugin: scene_writer
+    subscribes: { map: MAP, pose: POSE, ground_truth: GROUND_TRUTH, scan: SCAN }
+  - name: octomap
+    plugin: octomap_builder
+    params: { scan_every: 2 }
+    subscribes: { scan: SCAN, pose: POSE, ground_truth: GROUND_TRUTH }

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <mrpt/opengl/COpenGLScene.h>
 #include <nlohmann/json.hpp>
+#include <octomap/OcTree.h>
 
 #include "test_support.hpp"
 
@@ -76,6 +78,27 @@ TEST(SlamPipeline, EqualRunsGiveEqualBytes) {
   TempDir dir("slam_determinism");
   const SlamRun a = run_slam(dir, "a");
   const SlamRun b = run_slam(dir, "b");
-  for (const char* f : {"slam.tum", "map.json", "map.svg", "slam_cov.csv", "ground_truth.tum"})
+  for (const char* f : {"slam.tum", "map.json", "map.svg", "slam_cov.csv", "ground_truth.tum", "octomap.bt"})
     EXPECT_EQ(read_file(a.dir / f), read_file(b.dir / f)) << f;
+}
+
+TEST(SlamPipeline, WritesAScene3DAndAnOctomapThatTheirToolsRead) {
+  TempDir dir("slam_scene_octomap");
+  const SlamRun run = run_slam(dir, "run");
+  // The scene MRPT's SceneViewer3D opens: walls, path, true path, points.
+  mrpt::opengl::COpenGLScene scene;
+  ASSERT_TRUE(scene.loadFromFile((run.dir / "map.3Dscene").string()));
+  std::size_t objects = 0;
+  for (auto it = scene.getViewport()->begin(); it != scene.getViewport()->end(); ++it) ++objects;
+  EXPECT_EQ(objects, 4u);
+  // The 3-D occupancy tree: the tilted scans of the yard's buildings and
+  // ground, at the OctoMap resolution asked for.
+  octomap::OcTree tree(0.1);
+  ASSERT_TRUE(tree.readBinary((run.dir / "octomap.bt").string()));
+  EXPECT_DOUBLE_EQ(tree.getResolution(), 0.2);
+  std::size_t occupied = 0;
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) occupied += tree.isNodeOccupied(*it);
+  EXPECT_GT(occupied, 1000u);
+  EXPECT_GT(run.metrics["nodes"]["octomap"]["counters"]["scans_inserted"].get<int>(), 100);
+  EXPECT_TRUE(std::filesystem::exists(run.dir / "octomap_height.png"));
 }

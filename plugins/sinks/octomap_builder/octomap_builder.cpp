@@ -1,0 +1,139 @@
+// octomap_builder: every tilted scan into a 3-D occupancy OcTree, written as
+// octomap.bt, with a 2.5-D height picture (see README.md).
+
+#include <cmath>
+#include <map>
+#include <optional>
+
+#include <octomap/OcTree.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "wallslam/geometry/tilt.hpp"
+#include "wallslam/io/atomic_file.hpp"
+#include "wallslam/registry.hpp"
+
+namespace wallslam::sinks {
+
+using namespace core;
+
+class OctomapBuilder : public Node {
+ public:
+  static PluginSpec spec() {
+    PluginSpec s("octomap_builder", PluginKind::Sink,
+                 "Inserts every tilted laser scan, at its estimated pose with the measured pitch and roll, into a "
+                 "3-D OctoMap occupancy tree (octomap.bt) and draws its 2.5-D height map (octomap_height.png)");
+    s.param("bt_file", "octomap.bt", "", "OcTree file, OctoMap's binary format (empty: none)");
+    s.param("png_file", "octomap_height.png", "", "Height picture: the top of the occupied cells per column (empty: none)");
+    s.param("resolution", 0.2, "m", "Leaf size of the tree").range(0.02, 5);
+    s.param("max_range", 30.0, "m", "Beams are inserted up to this range (longer ones clear space only that far)").min(1);
+    s.param("scan_every", 1, "scans", "Insert every n-th scan").min(1);
+    s.param("px_per_m", 4.0, "px/m", "Scale of the height picture").range(0.1, 100);
+    s.subscribes_port<msgs::laser_scan_t>("scan", "Laser scans");
+    s.subscribes_port<msgs::pose_t>("pose", "Estimated poses (x, y, heading; pitch and roll from the inertial unit)");
+    s.subscribes_port<msgs::ground_truth_t>("ground_truth", "True poses: their height is used for z (else z = 0)", false);
+    return s;
+  }
+
+  explicit OctomapBuilder(NodeContext& ctx) : ctx_(ctx), tree_(ctx.params().get_double("resolution")) {
+    const auto& p = ctx.params();
+    max_range_ = p.get_double("max_range");
+    every_ = p.get_int("scan_every");
+    ctx.subscribe<msgs::laser_scan_t>("scan", [this](const msgs::laser_scan_t& m) {
+      if (seen_++ % every_ == 0) scans_[m.utime] = m;
+      while (scans_.size() > 50) scans_.erase(scans_.begin());
+    });
+    ctx.subscribe<msgs::ground_truth_t>("ground_truth", [this](const msgs::ground_truth_t& m) { height_ = m.z; });
+    ctx.subscribe<msgs::pose_t>("pose", [this](const msgs::pose_t& m) { on_pose(m); });
+  }
+
+  void finish() override {
+    auto& m = ctx_.metrics();
+    m.count("scans_inserted", inserted_);
+    if (inserted_ == 0) {
+      m.fault("no_scans", "no scan met its pose; nothing written");
+      return;
+    }
+    tree_.updateInnerOccupancy();
+    m.count("leaves", static_cast<int64_t>(tree_.getNumLeafNodes()));
+    const std::string bt = ctx_.params().get_string("bt_file");
+    if (!bt.empty()) {
+      io::AtomicOutput out(ctx_.output_dir() / bt);
+      if (!tree_.writeBinary(out.temp_path().string())) throw std::runtime_error("cannot write " + bt);
+      out.commit();
+    }
+    const std::string png = ctx_.params().get_string("png_file");
+    if (!png.empty()) {
+      io::AtomicOutput out(ctx_.output_dir() / png);
+      write_height_png(out.temp_path().string());
+      out.commit();
+    }
+  }
+
+ private:
+  void on_pose(const msgs::pose_t& m) {
+    auto it = scans_.find(m.utime);
+    if (it == scans_.end()) return;
+    insert(m, it->second);
+    scans_.erase(scans_.begin(), std::next(it));
+  }
+
+  // The scan's points in 3-D: sensor frame -> robot (mount) -> world (the
+  // pose's heading, the inertial pitch and roll, the height if known).
+  void insert(const msgs::pose_t& pose, const msgs::laser_scan_t& s) {
+    const Eigen::Matrix3d mount = geometry::rotation_zyx(s.sensor_pose[3], s.sensor_pose[4], s.sensor_pose[5]);
+    const Eigen::Vector3d mount_at(s.sensor_pose[0], s.sensor_pose[1], s.sensor_pose[2]);
+    const Eigen::Matrix3d body = geometry::rotation_zyx(pose.theta, pose.pitch, pose.roll);
+    const Eigen::Vector3d body_at(pose.x, pose.y, height_);
+    const Eigen::Vector3d origin = body * mount_at + body_at;
+    octomap::Pointcloud cloud;
+    for (int i = 0; i < s.nranges; ++i) {
+      const double r = s.ranges[static_cast<std::size_t>(i)];
+      if (!std::isfinite(r) || r <= s.range_min || r >= s.range_max) continue;
+      const double a = s.angle_min + i * static_cast<double>(s.angle_increment);
+      const Eigen::Vector3d p = body * (mount * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0) + mount_at) + body_at;
+      cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
+    }
+    tree_.insertPointCloud(cloud, octomap::point3d(static_cast<float>(origin.x()), static_cast<float>(origin.y()),
+                                                   static_cast<float>(origin.z())),
+                           max_range_);
+    ++inserted_;
+  }
+
+  // Top of the occupied cells in each column, coloured from low to high.
+  void write_height_png(const std::string& file) const {
+    double x0, y0, z0, x1, y1, z1;
+    tree_.getMetricMin(x0, y0, z0);
+    tree_.getMetricMax(x1, y1, z1);
+    const double k = std::min(ctx_.params().get_double("px_per_m"), 6000.0 / std::max(x1 - x0, y1 - y0));
+    const int w = std::max(1, static_cast<int>(std::ceil((x1 - x0) * k))), h = std::max(1, static_cast<int>(std::ceil((y1 - y0) * k)));
+    cv::Mat top(h, w, CV_32F, cv::Scalar(-1e9));
+    for (auto it = tree_.begin_leafs(), end = tree_.end_leafs(); it != end; ++it) {
+      if (!tree_.isNodeOccupied(*it)) continue;
+      const int c = std::clamp(static_cast<int>((it.getX() - x0) * k), 0, w - 1);
+      const int r = std::clamp(static_cast<int>((y1 - it.getY()) * k), 0, h - 1);
+      top.at<float>(r, c) = std::max(top.at<float>(r, c), static_cast<float>(it.getZ()));
+    }
+    cv::Mat scaled(h, w, CV_8U, cv::Scalar(0)), mask = top > -1e8;
+    const double span = std::max(1e-6, z1 - z0);
+    top.convertTo(scaled, CV_8U, 255.0 / span, -255.0 * z0 / span);
+    cv::Mat color;
+    cv::applyColorMap(scaled, color, cv::COLORMAP_JET);
+    cv::Mat out(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+    color.copyTo(out, mask);
+    char label[96];
+    std::snprintf(label, sizeof label, "height %.1f .. %.1f m (blue .. red)", z0, z1);
+    cv::putText(out, label, {8, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
+    cv::imwrite(file, out);
+  }
+
+  NodeContext& ctx_;
+  octomap::OcTree tree_;
+  std::map<int64_t, msgs::laser_scan_t> scans_;
+  double max_range_ = 30, height_ = 0;
+  int64_t every_ = 1, seen_ = 0, inserted_ = 0;
+};
+
+}  // namespace wallslam::sinks
+
+WALLSLAM_PLUGIN(wallslam::sinks::OctomapBuilder)
