@@ -1,13 +1,17 @@
 #!/usr/bin/env bash
-# Runs the default pipeline and says where its outputs are.
+# Runs the default pipeline — the lab site explored in closed loop: the
+# simulator, dead reckoning, walls, the compressed EKF and the paper's
+# state-machine explorer — and says where its outputs are.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD="${1:-build}"
 OUT="${OUT:-out/demo}"
-RAWLOG="/usr/share/mrpt/datasets/2006-01ENE-21-SENA_Telecom Faculty_one_loop_only.rawlog"
 
 rm -rf "$OUT"
-"$BUILD/bin/wallslam" run share/pipelines/odometry_rawlog.yaml --var "RAWLOG=$RAWLOG" --out "$OUT" --bench
+"$BUILD/bin/wallslam" run share/pipelines/explore_lab.yaml --out "$OUT" --bench
 echo
-echo "demo outputs in $OUT/:"
+echo "exploration ($OUT/explore_metrics.json):"
+cat "$OUT/explore_metrics.json"
+echo
+echo "demo outputs in $OUT/ (explore.png: map, path, decision points, region; map.png: the wall map):"
 ls -1 "$OUT" | sed 's/^/  /'

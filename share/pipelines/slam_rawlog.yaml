@@ -48,4 +48,5 @@ nodes:
     subscribes: { map: MAP, pose: POSE, scan: SCAN }
   - name: octomap
     plugin: octomap_builder
+    params: { scan_every: 5 }
     subscribes: { scan: SCAN, pose: POSE }

@@ -56,5 +56,5 @@ nodes:
     subscribes: { map: MAP, pose: POSE, ground_truth: GROUND_TRUTH, scan: SCAN }
   - name: octomap
     plugin: octomap_builder
-    params: { scan_every: 2 }
+    params: { scan_every: 5 }
     subscribes: { scan: SCAN, pose: POSE, ground_truth: GROUND_TRUTH }

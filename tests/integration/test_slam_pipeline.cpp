@@ -98,7 +98,7 @@ TEST(SlamPipeline, WritesAScene3DAndAnOctomapThatTheirToolsRead) {
   EXPECT_DOUBLE_EQ(tree.getResolution(), 0.2);
   std::size_t occupied = 0;
   for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) occupied += tree.isNodeOccupied(*it);
-  EXPECT_GT(occupied, 1000u);
-  EXPECT_GT(run.metrics["nodes"]["octomap"]["counters"]["scans_inserted"].get<int>(), 100);
+  EXPECT_GT(occupied, 500u);
+  EXPECT_GT(run.metrics["nodes"]["octomap"]["counters"]["scans_inserted"].get<int>(), 50);
   EXPECT_TRUE(std::filesystem::exists(run.dir / "octomap_height.png"));
 }

@@ -2,6 +2,7 @@
 // octomap.bt, with a 2.5-D height picture (see README.md).
 
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <optional>
 
@@ -54,12 +55,16 @@ class OctomapBuilder : public Node {
       m.fault("no_scans", "no scan met its pose; nothing written");
       return;
     }
-    tree_.updateInnerOccupancy();
+    tree_.updateInnerOccupancy();  // scans went in lazily
     m.count("leaves", static_cast<int64_t>(tree_.getNumLeafNodes()));
     const std::string bt = ctx_.params().get_string("bt_file");
     if (!bt.empty()) {
       io::AtomicOutput out(ctx_.output_dir() / bt);
-      if (!tree_.writeBinary(out.temp_path().string())) throw std::runtime_error("cannot write " + bt);
+      // OctoMap reports on std::cout while writing; the run's output is ours.
+      std::streambuf* saved = std::cout.rdbuf(nullptr);
+      const bool ok = tree_.writeBinary(out.temp_path().string());
+      std::cout.rdbuf(saved);
+      if (!ok) throw std::runtime_error("cannot write " + bt);
       out.commit();
     }
     const std::string png = ctx_.params().get_string("png_file");
@@ -96,7 +101,7 @@ class OctomapBuilder : public Node {
     }
     tree_.insertPointCloud(cloud, octomap::point3d(static_cast<float>(origin.x()), static_cast<float>(origin.y()),
                                                    static_cast<float>(origin.z())),
-                           max_range_);
+                           max_range_, /*lazy_eval=*/true);
     ++inserted_;
   }
 
