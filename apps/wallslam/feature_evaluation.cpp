@@ -195,17 +195,6 @@ nlohmann::ordered_json evaluate_features(const FeatureEvalOptions& o) {
           ++t.fences_reported;
           t.fences_offered += offered;
         }
-        if (!f && std::getenv("WALLSLAM_DEBUG_FEATURES")) {
-          double best_da = 99, best_dr = 99;
-          for (const auto& ff : faces) {
-            const double da = std::abs(geometry::angle_diff(ff.line.alpha, w.alpha));
-            if (da < best_da) { best_da = da; best_dr = ff.line.rho - w.rho; }
-          }
-          std::fprintf(stderr, "FP scan %d origin %d map %d new %d rho %.2f alpha %.1f len %.2f n %d res %.3f | faces %zu best da %.2f dr %.2f | pitch %.1f roll %.1f at (%.1f, %.1f)\n",
-                       processed, w.origin, w.map_id, w.is_new_wall, w.rho, geometry::rad2deg(w.alpha), w.length, w.npoints,
-                       w.residual_std, faces.size(), geometry::rad2deg(best_da), best_dr, geometry::rad2deg(truth.pitch),
-                       geometry::rad2deg(truth.roll), truth.pose.x, truth.pose.y);
-        }
       }
       // Recall: survey walls showing >= min_wall of themselves within range.
       for (const auto& f : faces) {
@@ -261,11 +250,6 @@ nlohmann::ordered_json evaluate_features(const FeatureEvalOptions& o) {
           if (best < tolerance && std::abs(best_bearing) < geometry::deg2rad(2)) {
             ++t.ends_correct;
             t.bearing2 += best_bearing * best_bearing;
-          } else if (std::getenv("WALLSLAM_DEBUG_ENDS")) {
-            const TrueFace* f = match(w, faces);
-            std::fprintf(stderr, "END FP kind %d dist %.2f dbear %.2f range %.1f wall_len %.1f matched %d face_kind %d other %d at (%.1f,%.1f)\n",
-                         w.end_kind[e], best, geometry::rad2deg(best_bearing), reported.norm(), w.length, f != nullptr,
-                         f ? int(scene.obstacle_kind(f->obstacle)) : -1, w.corner_with[e], truth.pose.x, truth.pose.y);
           }
         }
     }

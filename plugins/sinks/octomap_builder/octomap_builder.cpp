@@ -1,8 +1,11 @@
 // octomap_builder: every tilted scan into a 3-D occupancy OcTree, written as
 // octomap.bt, with a 2.5-D height picture (see README.md).
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cmath>
-#include <iostream>
+#include <cstdio>
 #include <map>
 #include <optional>
 
@@ -60,11 +63,7 @@ class OctomapBuilder : public Node {
     const std::string bt = ctx_.params().get_string("bt_file");
     if (!bt.empty()) {
       io::AtomicOutput out(ctx_.output_dir() / bt);
-      // OctoMap reports on std::cout while writing; the run's output is ours.
-      std::streambuf* saved = std::cout.rdbuf(nullptr);
-      const bool ok = tree_.writeBinary(out.temp_path().string());
-      std::cout.rdbuf(saved);
-      if (!ok) throw std::runtime_error("cannot write " + bt);
+      if (!write_quietly(out.temp_path().string())) throw std::runtime_error("cannot write " + bt);
       out.commit();
     }
     const std::string png = ctx_.params().get_string("png_file");
@@ -103,6 +102,22 @@ class OctomapBuilder : public Node {
                                                    static_cast<float>(origin.z())),
                            max_range_, /*lazy_eval=*/true);
     ++inserted_;
+  }
+
+  // OctoMap's library reports every write on stderr (its debug messages are
+  // compiled in); the run's stderr is for warnings and errors.
+  bool write_quietly(const std::string& file) {
+    std::fflush(stderr);
+    const int saved = ::dup(STDERR_FILENO), null = ::open("/dev/null", O_WRONLY);
+    if (saved >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+    const bool ok = tree_.writeBinary(file);
+    std::fflush(stderr);
+    if (saved >= 0) {
+      ::dup2(saved, STDERR_FILENO);
+      ::close(saved);
+    }
+    if (null >= 0) ::close(null);
+    return ok;
   }
 
   // Top of the occupied cells in each column, coloured from low to high.
