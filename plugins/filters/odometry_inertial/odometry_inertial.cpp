@@ -29,8 +29,8 @@ class OdometryInertial : public Node {
              "Heading source: weighted fusion, odometry only, or the inertial heading only");
     s.param("lowpass_a", 0.6, "", "Low-pass weight a of the angular rates").range(0, 0.99);
     s.param("delay_samples", 2, "samples", "Filtered rate stamped this many IMU samples earlier").range(0, 10);
-    s.param("inertial_c0", 3.5e-8, "rad^2", "Inertial heading variance: constant term");
-    s.param("inertial_c1", 5.0e-8, "rad^2/s", "Inertial heading variance per second");
+    s.param("inertial_c0", 3.45e-8, "rad^2", "Inertial heading variance: constant term");
+    s.param("inertial_c1", 4.95e-8, "rad^2/s", "Inertial heading variance per second");
     s.param("odometry_per_m", 4.0e-6, "rad^2/m", "Odometry heading variance per metre driven");
     s.param("turn_sharp", 5.0e-3, "rad", "Odometry heading variance per radian turned at radius <= radius_sharp");
     s.param("turn_straight", 1.0e-5, "rad", "Odometry heading variance per radian turned at radius >= radius_straight");
