@@ -34,6 +34,9 @@ nodes:
     plugin: ${EXPLORER|graph}
     params:
       region: [${REGION|-98, -98, 98, 98}]
+      # Edges keep 8 m inside the site's edge: the open fringe has no walls
+      # to map, and wall SLAM only dead-reckons out there.
+      region_margin: 8
       max_time: ${MAX_TIME|5400}
     subscribes: { pose: POSE, scan: SCAN, sonar: SONAR }
     publishes: { cmd_vel: CMD_VEL, state: EXPLORER }
