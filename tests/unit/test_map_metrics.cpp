@@ -1,0 +1,103 @@
+// Map metrics on hand-made maps with known answers: coverage of the survey,
+// corner errors, and the rigid fit of a map onto the survey.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "wallslam/eval/map_metrics.hpp"
+
+namespace wallslam::eval {
+namespace {
+
+using geometry::Pose2;
+using geometry::Segment;
+using Vec2 = Eigen::Vector2d;
+
+// A 20 m x 10 m building and, far from it, a 30 m wall running away from
+// it (a turn of the map moves it across itself): the survey.
+std::vector<Segment> survey() {
+  return {{{0, 0}, {20, 0}}, {{20, 0}, {20, 10}}, {{20, 10}, {0, 10}}, {{0, 10}, {0, 0}}, {{40, -20}, {70, -20}}};
+}
+
+// The survey as a map (corners shared), moved by `t`; walls listed in
+// `keep` only (all by default), every end real.
+map::MapFile map_of(const Pose2& t, std::vector<int> keep = {0, 1, 2, 3, 4}) {
+  const std::vector<Vec2> corners{{0, 0}, {20, 0}, {20, 10}, {0, 10}, {40, -20}, {70, -20}};
+  const int ends[5][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}};
+  map::MapFile m;
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    map::MapFilePoint p;
+    p.id = static_cast<int>(i);
+    p.xy = t.transform(corners[i]);
+    m.points.push_back(p);
+  }
+  for (int k : keep) {
+    map::MapFileWall w;
+    w.id = k;
+    w.points[0] = ends[k][0];
+    w.points[1] = ends[k][1];
+    w.end_real[0] = w.end_real[1] = true;
+    m.walls.push_back(w);
+  }
+  return m;
+}
+
+TEST(MapMetrics, ThePerfectMapCoversEverythingWithNoCornerError) {
+  const auto m = survey_metrics(map_of({}), survey(), {}, {});
+  EXPECT_EQ(m.map_walls, 5u);
+  EXPECT_EQ(m.matched_walls, 5u);
+  EXPECT_NEAR(m.coverage(), 1.0, 1e-12);
+  EXPECT_NEAR(m.seen_length, 90.0, 1e-9);
+  EXPECT_NEAR(m.endpoint_err_median, 0.0, 1e-12);
+}
+
+TEST(MapMetrics, MissingWallsAndShiftedWallsLowerTheCoverageByTheirLength) {
+  // Without the building's north wall (20 m of 90): 70 / 90.
+  EXPECT_NEAR(survey_metrics(map_of({}, {0, 1, 3, 4}), survey(), {}, {}).coverage(), 70.0 / 90.0, 1e-9);
+  // Everything 0.5 m north: the east-west walls leave their lines; the
+  // north-south ones slide along themselves and stay, but for 0.5 m.
+  const auto shifted = survey_metrics(map_of({0, 0.5, 0}), survey(), {}, {});
+  EXPECT_NEAR(shifted.coverage(), (9.5 + 9.5) / 90.0, 0.01);
+  EXPECT_NEAR(shifted.endpoint_err_median, 0.5, 1e-9);
+}
+
+TEST(MapMetrics, TheRigidFitUndoesARotationOfTheWholeMap) {
+  // Half a degree about the building's corner: the far wall moves 0.35 to
+  // 0.6 m across itself.
+  const Pose2 turn{0.0, 0.0, 0.5 * M_PI / 180};
+  const auto m = map_of(turn);
+  EXPECT_LT(survey_metrics(m, survey(), {}, {}).coverage(), 0.8);
+  const Pose2 fit = align_map_to_survey(m, survey());
+  // The fit is the inverse of the turn.
+  const Pose2 back = fit.compose(turn);
+  EXPECT_NEAR(back.theta, 0.0, 1e-4);
+  EXPECT_NEAR(back.position().norm(), 0.0, 5e-3);
+  map::MapFile moved = m;
+  for (auto& q : moved.points) q.xy = fit.transform(q.xy);
+  EXPECT_NEAR(survey_metrics(moved, survey(), {}, {}).coverage(), 1.0, 1e-9);
+}
+
+TEST(MapMetrics, TheFitIsNotPulledByWallsTheSurveyDoesNotHave) {
+  // A map right as it is, plus a spurious wall parallel to the building's
+  // south wall 1.5 m outside it (a fence, say): the fit stays put.
+  auto m = map_of({});
+  map::MapFilePoint a, b;
+  a.id = 6;
+  a.xy = {0, -1.5};
+  b.id = 7;
+  b.xy = {20, -1.5};
+  m.points.push_back(a);
+  m.points.push_back(b);
+  map::MapFileWall w;
+  w.id = 5;
+  w.points[0] = 6;
+  w.points[1] = 7;
+  m.walls.push_back(w);
+  const Pose2 fit = align_map_to_survey(m, survey());
+  EXPECT_LT(std::abs(fit.theta), 1e-3);
+  EXPECT_LT(fit.position().norm(), 0.05);
+}
+
+}  // namespace
+}  // namespace wallslam::eval
