@@ -58,19 +58,24 @@ std::vector<double> increment_nees(const std::string& file) {
   return nees;
 }
 
-int run_increments(const EvalArgs& a) {
-  std::vector<std::vector<double>> runs;
-  for (const auto& f : a.increments) runs.push_back(increment_nees(f));
-  const auto r = eval::anees_report(runs, 1);
+// An ANEES report as JSON on stdout; `samples` and `anees` name what was
+// normalized (increments, poses).
+void print_anees(const eval::AneesReport& r, const char* samples, const char* anees) {
   nlohmann::ordered_json j;
   j["runs"] = r.runs;
-  j["increments"] = r.samples;
-  j["increment_anees"] = r.anees;
+  j[samples] = r.samples;
+  j[anees] = r.anees;
   j["anees_bounds_95"] = {r.overall_bounds.lower, r.overall_bounds.upper};
   j["steps_compared"] = r.steps;
   j["step_anees_bounds_95"] = {r.step_bounds.lower, r.step_bounds.upper};
   j["steps_in_bounds_frac"] = r.fraction_in_bounds;
   std::cout << j.dump(2) << "\n";
+}
+
+int run_increments(const EvalArgs& a) {
+  std::vector<std::vector<double>> runs;
+  for (const auto& f : a.increments) runs.push_back(increment_nees(f));
+  print_anees(eval::anees_report(runs, 1), "increments", "increment_anees");
   return kExitOk;
 }
 
@@ -84,16 +89,7 @@ std::vector<double> pose_nees(const std::filesystem::path& dir, const std::strin
 int run_nees(const EvalArgs& a) {
   std::vector<std::vector<double>> runs;
   for (const auto& d : a.nees_runs) runs.push_back(pose_nees(d, a.cov_file, a.max_dt));
-  const auto r = eval::anees_report(runs, 3);
-  nlohmann::ordered_json j;
-  j["runs"] = r.runs;
-  j["poses"] = r.samples;
-  j["pose_anees"] = r.anees;
-  j["anees_bounds_95"] = {r.overall_bounds.lower, r.overall_bounds.upper};
-  j["steps_compared"] = r.steps;
-  j["step_anees_bounds_95"] = {r.step_bounds.lower, r.step_bounds.upper};
-  j["steps_in_bounds_frac"] = r.fraction_in_bounds;
-  std::cout << j.dump(2) << "\n";
+  print_anees(eval::anees_report(runs, 3), "poses", "pose_anees");
   return kExitOk;
 }
 

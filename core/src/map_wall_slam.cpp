@@ -400,15 +400,8 @@ msgs::pose_prior_t WallSlam::prior_message(int64_t utime) {
   points.erase(std::unique(points.begin(), points.end()), points.end());
   if (!points.empty()) backend_->activate(points);
   msgs::pose_prior_t m{};
-  m.utime = utime;
+  fill_pose(m, utime);
   const Eigen::Vector3d pose = backend_->pose();
-  const Eigen::Matrix3d cov = backend_->pose_cov();
-  m.x = pose.x();
-  m.y = pose.y();
-  m.theta = pose.z();
-  for (int i = 0; i < 9; ++i) m.cov[i] = cov(i / 3, i % 3);
-  m.pitch = pitch_;
-  m.roll = roll_;
   for (int id : near) {
     const MapWall& w = walls_[static_cast<std::size_t>(id)];
     const Vec2 a = backend_->point(w.p[0]), b = backend_->point(w.p[1]);
@@ -426,15 +419,7 @@ msgs::pose_prior_t WallSlam::prior_message(int64_t utime) {
 
 msgs::pose_t WallSlam::pose_message(int64_t utime) const {
   msgs::pose_t m{};
-  m.utime = utime;
-  const Eigen::Vector3d pose = backend_->pose();
-  const Eigen::Matrix3d cov = backend_->pose_cov();
-  m.x = pose.x();
-  m.y = pose.y();
-  m.theta = pose.z();
-  for (int i = 0; i < 9; ++i) m.cov[i] = cov(i / 3, i % 3);
-  m.pitch = pitch_;
-  m.roll = roll_;
+  fill_pose(m, utime);
   m.status = lost() ? msgs::pose_t::STATUS_LOST : msgs::pose_t::STATUS_OK;
   return m;
 }

@@ -16,7 +16,9 @@ GapOptions EdgeTravel::gap_options(const core::Params& p) {
   return g;
 }
 
-EdgeTravel::Step EdgeTravel::step(const Pose2& pose, const std::vector<Vec2>& obstacles_world) {
+EdgeTravel::Step EdgeTravel::step(const Pose2& pose) {
+  std::vector<Vec2> obstacles_world;
+  for (const auto& p : node_.obstacles()) obstacles_world.push_back(pose.transform(p));
   Step out;
   if (phase_ == Phase::Travel && should_stop(pose, obstacles_world)) {
     phase_ = Phase::Decide;
@@ -35,6 +37,7 @@ EdgeTravel::Step EdgeTravel::step(const Pose2& pose, const std::vector<Vec2>& ob
     }
     turning_ = false;
     out.deciding = true;
+    node_.record_decision(pose.position());
     out.choices = make_choices(node_.fat_scans_around(), node_.fat_step(), pose.position(), pose.theta, reference(),
                                node_.region(), node_.choice_options());
     out.action = Action::stop();

@@ -29,12 +29,11 @@ class EdgeTravel {
     bool deciding = false;           // a full turn just finished here
     std::vector<Choice> choices;     // then: the options
   };
-  Step step(const Pose2& pose, const std::vector<Vec2>& obstacles_world);
+  Step step(const Pose2& pose);
   // Sets off along a choice from here.
   void take(const Pose2& pose, const Choice& c);
   // The heading of the edge just driven ("forward" at a decision).
   double reference() const { return edge_ ? edge_->heading() : start_heading_; }
-  bool travelling() const { return phase_ == Phase::Travel; }
   const std::optional<EdgeFrame>& edge() const { return edge_; }
 
  private:

@@ -226,8 +226,8 @@ void ExploreNode::insert_scan(const Pose2& pose, const msgs::pose_t& m, const ms
   const Pose2 mount{s.sensor_pose[0], s.sensor_pose[1], s.sensor_pose[3]};
   // Returns at the height of the ground under the robot (gravity frame)
   // are the tilted laser plane meeting the terrain, not obstacles.
-  const Eigen::Matrix3d tilt = geometry::rotation_zyx(0, m.pitch, m.roll);
-  const double laser_height = s.sensor_pose[2];
+  // The laser's own height above the ground, tilted with the robot.
+  const double laser_height = s.sensor_pose[2] * std::cos(m.pitch) * std::cos(m.roll);
   std::vector<Vec2> pts;
   std::vector<Beam> beams;
   const Vec2 laser_world = pose.transform(mount.position());
@@ -239,7 +239,8 @@ void ExploreNode::insert_scan(const Pose2& pose, const msgs::pose_t& m, const ms
     const bool returned = std::isfinite(r) && r < s.range_max;
     const double reach = returned ? r : static_cast<double>(s.range_max);
     const Vec2 p = mount.transform({reach * std::cos(a), reach * std::sin(a)});
-    const bool is_ground = returned && (tilt * Eigen::Vector3d(p.x(), p.y(), laser_height)).z() < ground_clearance_;
+    const bool is_ground =
+        returned && laser_height + geometry::plane_height(p.x(), p.y(), m.pitch, m.roll) < ground_clearance_;
     ground += is_ground;
     beams.push_back({laser_world, pose.transform(p), returned && !is_ground});
     if (returned && !is_ground) pts.push_back(p);
@@ -274,7 +275,7 @@ void ExploreNode::on_pose(const msgs::pose_t& m) {
 
   if (done_) {
     act(pose, Action::stop());
-    publish_state(m.utime, status_);
+    publish_state(m.utime);
     return;
   }
   if (m.status == msgs::pose_t::STATUS_LOST) {
@@ -284,7 +285,7 @@ void ExploreNode::on_pose(const msgs::pose_t& m) {
     set_mode("done");
     ctx_.metrics().fault("lost", "the SLAM pose was reported lost; stopped");
     act(pose, Action::stop());
-    publish_state(m.utime, status_);
+    publish_state(m.utime);
     return;
   }
   if (!going_home_) {
@@ -302,12 +303,12 @@ void ExploreNode::on_pose(const msgs::pose_t& m) {
     }
     if (!going_home_) {
       act(pose, a);
-      publish_state(m.utime, status_);
+      publish_state(m.utime);
       return;
     }
   }
   act(pose, go_home(pose));
-  publish_state(m.utime, status_);
+  publish_state(m.utime);
 }
 
 void ExploreNode::start_home(const Pose2& pose) {
@@ -412,12 +413,12 @@ void ExploreNode::act(const Pose2& pose, const Action& a) {
   ++commands_;
 }
 
-void ExploreNode::publish_state(int64_t utime, const std::string& status) {
+void ExploreNode::publish_state(int64_t utime) {
   msgs::explorer_state_t s{};
   s.utime = utime;
   s.strategy = ctx_.spec().name;
   s.mode = mode_;
-  s.status = done_ ? status : going_home_ ? "returning" : "exploring";
+  s.status = done_ ? status_ : going_home_ ? "returning" : "exploring";
   s.has_goal = current_ && current_->kind == Action::Drive;
   if (s.has_goal) {
     s.goal_x = current_->goal.x();

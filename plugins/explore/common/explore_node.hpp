@@ -63,16 +63,12 @@ class ExploreNode : public core::Node {
   // For strategies and their helpers (EdgeTravel).
  public:
   const Region& region() const { return region_; }
-  const Vec2& home() const { return home_; }
   std::vector<Vec2> obstacles() const;  // laser and sonar memories, robot frame
   std::vector<double> fat_scans_around() const;
   double fat_step() const { return fat_step_; }
   const ChoiceOptions& choice_options() const { return choice_options_; }
-  double fat_width() const { return fat_width_; }
-  double max_fat_length() const { return max_fat_length_; }
   double goal_radius() const { return goal_radius_; }
   void set_mode(std::string m) { mode_ = std::move(m); }
-  const std::string& mode() const { return mode_; }
   // Turning: true once the robot has turned a full circle since start_turn().
   void start_turn(const Pose2& pose);
   bool full_turn_done(const Pose2& pose);
@@ -85,7 +81,8 @@ class ExploreNode : public core::Node {
   // Out of a local minimum of the avoidance (the goal straight behind a
   // wall): the end of the free corridor that best leads towards `goal`.
   std::optional<Vec2> detour(const Pose2& pose, const Vec2& goal) const;
-  Avoidance& avoidance() { return avoidance_; }
+  // Where a decision was made (the trail the default way home retraces).
+  void record_decision(const Vec2& at) { decision_trail_.push_back(at); }
   // The occupancy grid of everything the laser has seen (map frame), and a
   // planner through its free space.
   const OccupancyGrid& grid() const { return grid_; }
@@ -94,9 +91,6 @@ class ExploreNode : public core::Node {
   static std::vector<Vec2> waypoints(const std::vector<Vec2>& path, double spacing);
   // Drops the waypoints before the furthest one in plain sight.
   void shortcut(const Pose2& pose, std::vector<Vec2>& route) const;
-
- protected:
-  std::vector<Vec2> decision_trail_;  // where decisions were made, in order (the default way home)
 
  private:
   void on_scan(const core::msgs::laser_scan_t& m);
@@ -108,7 +102,7 @@ class ExploreNode : public core::Node {
   void start_home(const Pose2& pose);
   Action go_home(const Pose2& pose);
   void plan_home(const Pose2& pose);
-  void publish_state(int64_t utime, const std::string& status);
+  void publish_state(int64_t utime);
   bool budget_spent() const;
 
   core::NodeContext& ctx_;
@@ -144,7 +138,7 @@ class ExploreNode : public core::Node {
   // Progress watch: (time, position).
   std::deque<std::pair<int64_t, Vec2>> progress_;
   int64_t commands_ = 0;
-  std::string stop_reason_;
+  std::vector<Vec2> decision_trail_;  // where decisions were made, in order
 };
 
 }  // namespace wallslam::explore

@@ -30,19 +30,11 @@ class ObstacleMemory {
 
   // Every remembered point (robot frame).
   std::vector<Vec2> points() const;
-  // Whether the bins from `from` to `to` (rad) hold a point yet (a full
-  // turn has been seen once all of them have).
-  bool covered(double from, double to) const;
-  int covered_bins() const;
 
  private:
   static int bin_of(double bearing);
-  struct Bin {
-    bool seen = false;                   // a reading has covered it
-    std::optional<Vec2> point;           // nearest return in it
-  };
   void put(const Vec2& p);
-  std::array<Bin, kBins> bins_{};
+  std::array<std::optional<Vec2>, kBins> bins_{};  // the nearest return in each bin
   double max_range_;
 };
 

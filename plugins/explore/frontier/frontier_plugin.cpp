@@ -84,7 +84,7 @@ class FrontierExplorer : public ExploreNode {
     }
     if (!goal_ || (*goal_ - best->goal_xy).norm() > 2 * grid().resolution()) {
       points_.push_back({best->goal_xy, static_cast<int>(frontiers.size()), 0});
-      decision_trail_.push_back(pose.position());
+      record_decision(pose.position());
       if (goal_) forget_progress();
     }
     goal_ = best->goal_xy;

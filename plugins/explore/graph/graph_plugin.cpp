@@ -34,11 +34,8 @@ class GraphExplorer : public ExploreNode {
 
   Action explore(const Pose2& pose) override {
     if (target_ >= 0) return follow_route(pose);
-    std::vector<Vec2> world;
-    for (const auto& p : obstacles()) world.push_back(pose.transform(p));
-    EdgeTravel::Step s = travel_.step(pose, world);
+    EdgeTravel::Step s = travel_.step(pose);
     if (!s.deciding) return s.action;
-    decision_trail_.push_back(pose.position());
     node_ = graph_.visit(pose.position(), s.choices, node_);
     return choose(pose);
   }

@@ -23,11 +23,8 @@ class StateMachineExplorer : public ExploreNode {
 
  private:
   Action explore(const Pose2& pose) override {
-    std::vector<Vec2> world;
-    for (const auto& p : obstacles()) world.push_back(pose.transform(p));
-    EdgeTravel::Step s = travel_.step(pose, world);
+    EdgeTravel::Step s = travel_.step(pose);
     if (!s.deciding) return s.action;
-    decision_trail_.push_back(pose.position());
     points_.push_back({pose.position(), static_cast<int>(s.choices.size()), 0});
     std::vector<Turn> available;
     for (const auto& c : s.choices) available.push_back(c.turn);

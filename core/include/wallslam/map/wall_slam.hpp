@@ -109,6 +109,21 @@ class WallSlam {
   bool lost() const;
 
  private:
+  // The filter's pose, its covariance and the tilt into a pose or prior
+  // message (both carry the same fields).
+  template <class Message>
+  void fill_pose(Message& m, int64_t utime) const {
+    m.utime = utime;
+    const Eigen::Vector3d pose = backend_->pose();
+    const Eigen::Matrix3d cov = backend_->pose_cov();
+    m.x = pose.x();
+    m.y = pose.y();
+    m.theta = pose.z();
+    for (int i = 0; i < 9; ++i) m.cov[i] = cov(i / 3, i % 3);
+    m.pitch = pitch_;
+    m.roll = roll_;
+  }
+
   struct Observation;  // one wall of a scan, prepared for the filter
   Observation prepare(const core::msgs::wall_observation_t& w, const SensorGeometry& geometry) const;
   // Mahalanobis distance of an observation from a map wall (nullopt: no overlap).
