@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 #include "wallslam/error.hpp"
 #include "wallslam/eval/consistency.hpp"
 #include "wallslam/eval/map_metrics.hpp"
+#include "wallslam/eval/map_report.hpp"
 #include "wallslam/map/map_file.hpp"
 #include "world.hpp"
 #include "wallslam/eval/trajectory.hpp"
@@ -116,7 +118,10 @@ std::vector<core::io::StampedPose> read_mrpt_path(const std::string& file, doubl
   return out;
 }
 
-void map_metrics(const EvalArgs& a, const std::vector<core::io::StampedPose>& gt, nlohmann::ordered_json& j) {
+// `trajectory_motion`: the rigid motion --align gave the estimate (when there is one): the map
+// is also evaluated in that frame, as the ATE is.
+void map_metrics(const EvalArgs& a, const std::vector<core::io::StampedPose>& gt,
+                 const std::optional<geometry::Pose2>& trajectory_motion, nlohmann::ordered_json& j) {
   const map::MapFile m = map::read_map_file(a.map);
   if (!a.landmarks.empty()) {
     const auto lm = eval::landmark_metrics(m, eval::read_mrpt_landmarks(a.landmarks));
@@ -128,32 +133,12 @@ void map_metrics(const EvalArgs& a, const std::vector<core::io::StampedPose>& gt
   }
   if (!a.world.empty()) {
     const sim::World world = sim::load_world(a.world);
-    std::vector<geometry::Polygon> obstacles;
-    for (const auto& b : world.buildings) obstacles.push_back(b.footprint);
-    // Where the robot looked from: the true path, one pose a metre.
-    std::vector<Eigen::Vector3d> path;
-    for (const auto& p : gt)
-      if (path.empty() || (Eigen::Vector2d(p.x, p.y) - path.back().head<2>()).norm() >= 1.0)
-        path.emplace_back(p.x, p.y, p.yaw());
-    const auto s = eval::survey_metrics(m, world.survey_walls(), obstacles, path);
-    j["map_walls"] = s.map_walls;
-    j["map_walls_on_survey"] = s.matched_walls;
-    j["map_real_ends"] = s.real_ends;
-    j["map_endpoint_err_median_m"] = s.endpoint_err_median;
-    j["map_endpoint_err_p90_m"] = s.endpoint_err_p90;
-    j["survey_length_seen_m"] = s.seen_length;
-    j["map_coverage_frac"] = s.coverage();
-    j["survey_length_in_range_m"] = s.in_range_length;
-    j["map_coverage_in_range_frac"] = s.in_range_coverage();
-    // The same after moving the map onto the survey (its frame apart).
-    const geometry::Pose2 fit = eval::align_map_to_survey(m, world.survey_walls());
-    map::MapFile moved = m;
-    for (auto& q : moved.points) q.xy = fit.transform(q.xy);
-    const auto aligned = eval::survey_metrics(moved, world.survey_walls(), obstacles, path);
-    j["map_align_rotation_deg"] = fit.theta * 180 / M_PI;
-    j["map_align_shift_m"] = fit.position().norm();
-    j["map_endpoint_err_median_aligned_m"] = aligned.endpoint_err_median;
-    j["map_coverage_aligned_frac"] = aligned.coverage();
+    eval::SurveyScene scene;
+    scene.survey = world.survey_walls();
+    for (const auto& b : world.buildings) scene.obstacles.push_back(b.footprint);
+    scene.path = eval::viewpoints(gt);
+    const auto report = eval::survey_report(m, scene, trajectory_motion);
+    for (const auto& [k, v] : report.items()) j[k] = v;
   }
 }
 
@@ -163,6 +148,7 @@ int run(const EvalArgs& a) {
   nlohmann::ordered_json j;
   const auto est = a.est.empty() ? std::vector<core::io::StampedPose>() : core::io::read_tum(a.est);
   std::vector<core::io::StampedPose> gt;
+  std::optional<geometry::Pose2> trajectory_motion;
   if (!a.gt.empty()) gt = core::io::read_tum(a.gt);
   if (!a.gt_mrpt_path.empty() && !est.empty()) gt = read_mrpt_path(a.gt_mrpt_path, est.front().t, a.gt_period, a.gt_offset);
   if (!gt.empty() && !est.empty()) {
@@ -171,7 +157,9 @@ int run(const EvalArgs& a) {
       throw core::InputError(core::SourceLocation(a.est), "no pose has a ground-truth pose within " +
                                                               std::to_string(a.max_dt) + " s (different clocks?)");
     const auto how = eval::parse_alignment(a.align);
-    eval::apply_alignment(pairs, eval::alignment(pairs, how));
+    const geometry::Pose2 motion = eval::alignment(pairs, how);
+    eval::apply_alignment(pairs, motion);
+    if (how != eval::Alignment::None) trajectory_motion = motion;
     const auto ate = eval::absolute_error(pairs);
     const auto rpe = eval::relative_error(pairs, a.segment);
     j["poses_matched"] = ate.poses;
@@ -186,7 +174,7 @@ int run(const EvalArgs& a) {
     j["rpe_trans_per_m"] = rpe.trans_per_m;
     j["rpe_rot_deg_per_m"] = rpe.rot_deg_per_m;
   }
-  if (!a.map.empty()) map_metrics(a, gt, j);
+  if (!a.map.empty()) map_metrics(a, gt, trajectory_motion, j);
   if (!a.relations.empty()) {
     const auto rel = eval::relation_error(est, eval::read_relations(a.relations));
     j["relations_used"] = rel.used;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "wallslam/eval/map_metrics.hpp"
+#include "wallslam/eval/map_report.hpp"
 
 namespace wallslam::eval {
 namespace {
@@ -97,6 +98,46 @@ TEST(MapMetrics, TheFitIsNotPulledByWallsTheSurveyDoesNotHave) {
   const Pose2 fit = align_map_to_survey(m, survey());
   EXPECT_LT(std::abs(fit.theta), 1e-3);
   EXPECT_LT(fit.position().norm(), 0.05);
+}
+
+}  // namespace
+}  // namespace wallslam::eval
+
+namespace wallslam::eval {
+namespace {
+
+// A run whose frame turned: its map and path both rotated by the same small
+// turn. As written the far wall is off; in the frame that aligns the path
+// with the truth (the ATE's frame) and fitted onto the survey it is exact.
+TEST(MapReport, TheTrajectoryFrameUndoesATurnOfMapAndPathTogether) {
+  const Pose2 turn{0.3, -0.2, 0.5 * M_PI / 180};
+  std::vector<core::io::StampedPose> truth, estimate;
+  for (int i = 0; i < 60; ++i) {
+    const Pose2 p{-5.0 + i, (i % 20) * 0.5, 0.1 * i};
+    truth.push_back(core::io::StampedPose::from_euler(i, p.x, p.y, 0, p.theta, 0, 0));
+    const Pose2 q = turn.compose(p);
+    estimate.push_back(core::io::StampedPose::from_euler(i, q.x, q.y, 0, q.theta, 0, 0));
+  }
+  const auto motion = trajectory_alignment(estimate, truth);
+  ASSERT_TRUE(motion.has_value());
+  EXPECT_NEAR(motion->theta, -turn.theta, 1e-9);
+
+  SurveyScene scene;
+  scene.survey = survey();
+  const auto j = survey_report(map_of(turn), scene, motion);
+  EXPECT_LT(j["map_coverage_frac"].get<double>(), 0.9);
+  EXPECT_NEAR(j["map_coverage_trajectory_aligned_frac"].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR(j["map_endpoint_err_median_trajectory_aligned_m"].get<double>(), 0.0, 1e-6);
+  EXPECT_NEAR(j["map_trajectory_rotation_deg"].get<double>(), -0.5, 1e-6);
+  EXPECT_NEAR(j["map_coverage_aligned_frac"].get<double>(), 1.0, 1e-9);
+  // Without a trajectory there is no trajectory frame.
+  EXPECT_FALSE(survey_report(map_of(turn), scene, std::nullopt).contains("map_coverage_trajectory_aligned_frac"));
+}
+
+TEST(MapReport, NoAlignmentWithoutPosesCloseInTime) {
+  const std::vector<core::io::StampedPose> a{core::io::StampedPose::from_euler(0, 0, 0, 0, 0, 0, 0)};
+  const std::vector<core::io::StampedPose> b{core::io::StampedPose::from_euler(5, 0, 0, 0, 0, 0, 0)};
+  EXPECT_FALSE(trajectory_alignment(a, b).has_value());
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "map_drawing.hpp"
+#include "wallslam/eval/map_report.hpp"
 #include "wallslam/geometry/pose2.hpp"
 #include "wallslam/io/atomic_file.hpp"
 #include "wallslam/registry.hpp"
@@ -28,6 +29,8 @@ class MapWriter : public Node {
     s.param("json_file", "map.json", "", "Map file (output folder; empty: none)");
     s.param("png_file", "map.png", "", "Picture (empty: none)");
     s.param("svg_file", "map.svg", "", "Vector picture (empty: none)");
+    s.param("eval_file", "map_eval.json", "",
+            "With `world` and `ground_truth`: the map against the survey, as `wallslam eval --map` (empty: none)");
     s.path("world", "", "World file whose survey walls to draw (optional)");
     s.choice("align", "none", {"none", "first"},
              "first: move the map and path so that the first pose is the ground truth's at that time");
@@ -79,8 +82,11 @@ class MapWriter : public Node {
       for (const auto& q : scan->second) scene.scan_points.push_back(at.transform(q));
     }
     for (const auto& s : truth_) scene.truth.push_back(s.pose.position());
-    if (!p.get_string("world").empty())
-      for (const auto& w : sim::load_world(p.get_string("world")).survey_walls()) scene.survey.push_back({w.a, w.b});
+    if (!p.get_string("world").empty()) {
+      const sim::World world = sim::load_world(p.get_string("world"));
+      for (const auto& w : world.survey_walls()) scene.survey.push_back({w.a, w.b});
+      if (!truth_.empty()) write_evaluation(map::map_from_message(*last_), world);
+    }
     write(p.get_string("json_file"), [&](const std::string& f) { io::write_file_atomic(f, map::map_to_json(scene.map)); });
     write(p.get_string("png_file"), [&](const std::string& f) { write_map_png(scene, f); });
     write(p.get_string("svg_file"), [&](const std::string& f) { write_map_svg(scene, f); });
@@ -105,6 +111,23 @@ class MapWriter : public Node {
       out.push_back(mount.transform({r * std::cos(a), r * std::sin(a)}));
     }
     return out;
+  }
+
+  // The map (in its own frame) against the survey, seen from the true path.
+  void write_evaluation(const map::MapFile& map, const sim::World& world) const {
+    const auto stamped = [](const std::vector<Stamped>& v) {
+      std::vector<io::StampedPose> out;
+      for (const auto& s : v) out.push_back(io::StampedPose::from_euler(s.utime * 1e-6, s.pose.x, s.pose.y, 0, s.pose.theta, 0, 0));
+      return out;
+    };
+    const auto truth = stamped(truth_);
+    eval::SurveyScene scene;
+    scene.survey = world.survey_walls();
+    for (const auto& b : world.buildings) scene.obstacles.push_back(b.footprint);
+    scene.path = eval::viewpoints(truth);
+    const auto report = eval::survey_report(map, scene, eval::trajectory_alignment(stamped(path_), truth));
+    write(ctx_.params().get_string("eval_file"),
+          [&](const std::string& f) { io::write_file_atomic(f, report.dump(2) + "\n"); });
   }
 
   template <class Writer>
