@@ -102,3 +102,35 @@ TEST(SlamPipeline, WritesAScene3DAndAnOctomapThatTheirToolsRead) {
   EXPECT_GT(run.metrics["nodes"]["octomap"]["counters"]["scans_inserted"].get<int>(), 50);
   EXPECT_TRUE(std::filesystem::exists(run.dir / "octomap_height.png"));
 }
+
+// MRPT's ICP-SLAM beside the wall SLAM on the same drive (compare_sim.yaml):
+// both trajectories and the ICP point map are written, the batch-ready map
+// evaluation too, and on the yard's tilted ground the wall SLAM is the
+// better of the two.
+TEST(SlamPipeline, RunsMrptIcpSlamBesideTheWallSlam) {
+  TempDir dir("slam_compare");
+  const auto out = dir / "cmp";
+  const auto r = run_cli({"run", (share_dir() / "pipelines/compare_sim.yaml").string(), "--var",
+                          "WORLD=../worlds/test_yard.yaml", "--var", "ROUTE=../worlds/test_yard_route.yaml", "--var",
+                          "SEED=4", "--out", out.string(), "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto metrics = nlohmann::json::parse(read_file(out / "metrics.json"));
+  const auto icp = metrics["nodes"]["icp_slam"]["counters"];
+  EXPECT_EQ(icp["scans"].get<int>(), metrics["nodes"]["slam"]["counters"]["scans"].get<int>());
+  EXPECT_GT(icp["map_points"].get<int>(), 1000);
+  const double wall_ate = eval(out / "slam.tum", out / "ground_truth.tum", "se2")["ate_rmse_m"];
+  const double icp_ate = eval(out / "icp_slam.tum", out / "ground_truth.tum", "se2")["ate_rmse_m"];
+  EXPECT_LT(wall_ate, 0.25);
+  EXPECT_LT(wall_ate, icp_ate);
+  const auto map_eval = nlohmann::json::parse(read_file(out / "map_eval.json"));
+  EXPECT_GT(map_eval["map_coverage_trajectory_aligned_frac"].get<double>(), 0.8);
+}
+
+TEST(SlamPipeline, AMissingIcpConfigFileIsRefusedWithItsName) {
+  TempDir dir("slam_compare_bad");
+  const auto r = run_cli({"run", (share_dir() / "pipelines/compare_sim.yaml").string(), "--var",
+                          "WORLD=../worlds/test_yard.yaml", "--var", "ROUTE=../worlds/test_yard_route.yaml", "--var",
+                          "ICP_INI=" + (dir / "nope.ini").string(), "--out", (dir / "x").string(), "-q"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("nope.ini"), std::string::npos) << r.err;
+}

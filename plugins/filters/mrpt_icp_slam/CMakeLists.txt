@@ -1,0 +1,1 @@
+add_wallslam_plugin(mrpt_icp_slam SOURCES mrpt_icp_slam.cpp LIBRARIES wallslam::mrpt mrpt::slam mrpt::maps)
