@@ -48,5 +48,5 @@ nodes:
     subscribes: { map: MAP, pose: POSE, scan: SCAN }
   - name: octomap
     plugin: octomap_builder
-    params: { scan_every: 5 }
+    params: { scan_every: 10 }   # every 10th scan (2 s of a 5 Hz laser): ray casting is the dearest sink
     subscribes: { scan: SCAN, pose: POSE }
