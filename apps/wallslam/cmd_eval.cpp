@@ -14,6 +14,7 @@
 #include "wallslam/eval/map_report.hpp"
 #include "wallslam/map/map_file.hpp"
 #include "world.hpp"
+#include "world_survey.hpp"
 #include "wallslam/eval/trajectory.hpp"
 #include "wallslam/io/tum.hpp"
 #include "wallslam/strings.hpp"
@@ -133,11 +134,7 @@ void map_metrics(const EvalArgs& a, const std::vector<core::io::StampedPose>& gt
   }
   if (!a.world.empty()) {
     const sim::World world = sim::load_world(a.world);
-    eval::SurveyScene scene;
-    scene.survey = world.survey_walls();
-    for (const auto& b : world.buildings) scene.obstacles.push_back(b.footprint);
-    scene.path = eval::viewpoints(gt);
-    const auto report = eval::survey_report(m, scene, trajectory_motion);
+    const auto report = eval::survey_report(m, sim::survey_scene(world, gt), trajectory_motion);
     for (const auto& [k, v] : report.items()) j[k] = v;
   }
 }

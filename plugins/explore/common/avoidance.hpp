@@ -44,7 +44,6 @@ class Avoidance {
   Command steer(const Vec2& goal, const std::vector<Vec2>& laser, const std::vector<Vec2>& sonar) const;
   // Turning on the spot by `rate` (sign: direction), within the limits.
   Command turn(double rate) const;
-  const AvoidanceOptions& options() const { return o_; }
 
  private:
   AvoidanceOptions o_;

@@ -55,13 +55,13 @@ int DecisionMachine::decide(const std::vector<Turn>& available) {
   if (state_ == S && rng_.bernoulli(0.5)) std::swap(order[1], order[2]);
   for (Turn t : order)
     if (std::find(available.begin(), available.end(), t) != available.end()) {
-      state_ = next_state(t);
+      state_ = next_state();
       return static_cast<int>(t);
     }
   return -1;
 }
 
-int DecisionMachine::next_state(Turn /*taken*/) {
+int DecisionMachine::next_state() {
   const double u = rng_.uniform(0, 1);
   double acc = 0;
   for (int s = 0; s < kStates; ++s) {

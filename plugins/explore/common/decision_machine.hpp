@@ -37,7 +37,7 @@ class DecisionMachine {
   std::array<Turn, 4> preference(int s) const;
 
  private:
-  int next_state(Turn taken);
+  int next_state();
   Table table_;
   core::Rng rng_;
   int state_ = 0;

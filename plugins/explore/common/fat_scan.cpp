@@ -23,14 +23,4 @@ std::vector<double> fat_scans(const std::vector<Vec2>& obstacles, double width, 
   return out;
 }
 
-LongestFat longest_fat_scan(const std::vector<Vec2>& obstacles, double from, double to, double width,
-                            double max_length, double step) {
-  LongestFat best{from, -1};
-  for (double b = from; b <= to + 1e-9; b += step) {
-    const double l = fat_scan(obstacles, b, width, max_length);
-    if (l > best.length + 1e-9) best = {b, l};
-  }
-  return best;
-}
-
 }  // namespace wallslam::explore

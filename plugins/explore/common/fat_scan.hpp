@@ -17,11 +17,4 @@ double fat_scan(const std::vector<Vec2>& obstacles, double bearing, double width
 // Fat scans every `step` rad all the way round: [k] is bearing -pi + k*step.
 std::vector<double> fat_scans(const std::vector<Vec2>& obstacles, double width, double max_length, double step);
 
-// The bearing (within [from, to]) with the longest fat scan, and its length.
-struct LongestFat {
-  double bearing = 0, length = 0;
-};
-LongestFat longest_fat_scan(const std::vector<Vec2>& obstacles, double from, double to, double width,
-                            double max_length, double step);
-
 }  // namespace wallslam::explore

@@ -80,11 +80,4 @@ bool OccupancyGrid::line_clear(const Vec2& a, const Vec2& b, double clearance) c
   return true;
 }
 
-int OccupancyGrid::count(State s) const {
-  int n = 0;
-  for (int y = 0; y < ny_; ++y)
-    for (int x = 0; x < nx_; ++x) n += state(x, y) == s;
-  return n;
-}
-
 }  // namespace wallslam::explore

@@ -3,7 +3,7 @@
 
 #include <deque>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <optional>
 
 #include <Eigen/Geometry>
@@ -83,12 +83,15 @@ class MrptIcpSlam : public Node {
     return s;
   }
 
-  explicit MrptIcpSlam(NodeContext& ctx) : ctx_(ctx), pose_pub_(ctx.publisher<msgs::pose_t>("pose")) {
+  explicit MrptIcpSlam(NodeContext& ctx)
+      : ctx_(ctx),
+        pose_pub_(ctx.publisher<msgs::pose_t>("pose")),
+        wants_anchor_(ctx.params().get_string("anchor") == "ground_truth") {
     configure(ctx.params().get_string("config_file"));
     builder_.initialize();
     ctx.subscribe<msgs::odometry_t>("odometry", [this](const msgs::odometry_t& m) { odometry_.push_back(m); });
     ctx.subscribe<msgs::laser_scan_t>("scan", [this](const msgs::laser_scan_t& m) { on_scan(m); });
-    if (ctx.params().get_string("anchor") == "ground_truth") {
+    if (wants_anchor_) {
       if (!ctx.subscribes("ground_truth"))
         throw std::invalid_argument("node '" + ctx.name() + "': anchor=ground_truth needs the ground_truth port wired");
       ctx.subscribe<msgs::ground_truth_t>("ground_truth", [this](const msgs::ground_truth_t& g) {
@@ -104,15 +107,12 @@ class MrptIcpSlam : public Node {
     std::vector<float> xs, ys;
     builder_.getCurrentMapPoints(xs, ys);
     const Pose2 frame = anchor_.value_or(Pose2{});
-    io::AtomicOutput out(ctx_.output_dir() / file);
-    {
-      std::ofstream f(out.temp_path());
-      for (std::size_t i = 0; i < xs.size(); ++i) {
-        const Eigen::Vector2d q = frame.transform({xs[i], ys[i]});
-        f << q.x() << ' ' << q.y() << '\n';
-      }
+    std::ostringstream points;
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      const Eigen::Vector2d q = frame.transform({xs[i], ys[i]});
+      points << q.x() << ' ' << q.y() << '\n';
     }
-    out.commit();
+    io::write_file_atomic(ctx_.output_dir() / file, points.str());
     ctx_.metrics().count("map_points", static_cast<int64_t>(xs.size()));
   }
 
@@ -140,7 +140,7 @@ class MrptIcpSlam : public Node {
       builder_.processObservation(io::to_mrpt(odometry_.front()));
       odometry_.pop_front();
     }
-    if (!anchor_ && ctx_.params().get_string("anchor") == "ground_truth" && scans_ == 0)
+    if (wants_anchor_ && !anchor_ && scans_ == 0)
       ctx_.metrics().fault("no_anchor", "no ground truth before the first scan; frame at the origin");
     builder_.processObservation(io::to_mrpt(m));
     ++scans_;
@@ -178,6 +178,7 @@ class MrptIcpSlam : public Node {
   Publisher<msgs::pose_t> pose_pub_;
   mrpt::slam::CMetricMapBuilderICP builder_;
   std::deque<msgs::odometry_t> odometry_;
+  const bool wants_anchor_;
   std::optional<Pose2> anchor_;
   int64_t scans_ = 0;
 };

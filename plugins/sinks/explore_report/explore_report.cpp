@@ -9,6 +9,7 @@
 
 #include "explore_drawing.hpp"
 #include "wallslam/eval/map_metrics.hpp"
+#include "wallslam/eval/map_report.hpp"
 #include "wallslam/io/atomic_file.hpp"
 #include "wallslam/registry.hpp"
 #include "world.hpp"
@@ -96,12 +97,16 @@ class ExploreReport : public Node {
     scene.title = state_->strategy + ": coverage " + format_percent(j["coverage_frac"]) + ", " +
                   std::to_string(static_cast<int>(std::lround(j["path_length_m"].get<double>()))) + " m";
     scene.px_per_m = ctx_.params().get_double("px_per_m");
-    write("metrics_file", [&](const std::string& f) { io::write_file_atomic(f, j.dump(2) + "\n"); });
-    write("png_file", [&](const std::string& f) { write_explore_png(scene, f); });
+    const Params& p = ctx_.params();
+    if (!p.get_string("metrics_file").empty())
+      io::write_file_atomic(ctx_.output_dir() / p.get_string("metrics_file"), j.dump(2) + "\n");
+    if (!p.get_string("png_file").empty())
+      io::write_atomic(ctx_.output_dir() / p.get_string("png_file"),
+                       [&](const std::string& f) { write_explore_png(scene, f); });
   }
 
  private:
-  nlohmann::ordered_json measure(const ExploreScene& scene, bool have_world) {
+  nlohmann::ordered_json measure(const ExploreScene& scene, bool have_world) const {
     nlohmann::ordered_json j;
     eval::SurveyOptions o;
     o.coverage_distance = ctx_.params().get_double("coverage_distance");
@@ -109,18 +114,16 @@ class ExploreReport : public Node {
     // degree of heading lost early puts far walls a metre off a map that is
     // right in itself), also moved onto the survey by its best rigid fit.
     const eval::SurveyMetrics m = eval::survey_metrics(scene.map, scene.survey, {}, {}, o);
-    fit_ = eval::align_map_to_survey(scene.map, scene.survey, o);
-    map::MapFile moved = scene.map;
-    for (auto& q : moved.points) q.xy = fit_.transform(q.xy);
-    const eval::SurveyMetrics aligned = eval::survey_metrics(moved, scene.survey, {}, {}, o);
+    const geometry::Pose2 fit = eval::align_map_to_survey(scene.map, scene.survey, o);
+    const eval::SurveyMetrics aligned = eval::survey_metrics(eval::moved_map(scene.map, fit), scene.survey, {}, {}, o);
     j["strategy"] = state_->strategy;
     j["status"] = state_->status;
     if (have_world) j["coverage_frac"] = m.coverage();
     else j["coverage_frac"] = nullptr;
     if (have_world) j["coverage_frac_aligned"] = aligned.coverage();
     else j["coverage_frac_aligned"] = nullptr;
-    j["align_rotation_deg"] = fit_.theta * 180 / M_PI;
-    j["align_shift_m"] = fit_.position().norm();
+    j["align_rotation_deg"] = fit.theta * 180 / M_PI;
+    j["align_shift_m"] = fit.position().norm();
     j["survey_length_m"] = m.seen_length;
     j["mapped_length_m"] = m.mapped_length;
     j["path_length_m"] = sim_ ? sim_->distance : state_->path_length;
@@ -150,22 +153,12 @@ class ExploreReport : public Node {
     return std::to_string(static_cast<int>(std::lround(100 * v.get<double>()))) + "%";
   }
 
-  template <class Writer>
-  void write(const std::string& param, Writer&& writer) const {
-    const std::string name = ctx_.params().get_string(param);
-    if (name.empty()) return;
-    io::AtomicOutput out(ctx_.output_dir() / name);
-    writer(out.temp_path().string());
-    out.commit();
-  }
-
   NodeContext& ctx_;
   std::optional<msgs::explorer_state_t> state_;
   std::optional<int64_t> first_state_;
   std::optional<msgs::map_t> map_;
   std::optional<msgs::sim_status_t> sim_;
   std::vector<Vec2> path_, truth_;
-  geometry::Pose2 fit_;  // map onto the survey
 };
 
 }  // namespace wallslam::sinks

@@ -13,7 +13,7 @@
 #include "wallslam/geometry/pose2.hpp"
 #include "wallslam/io/atomic_file.hpp"
 #include "wallslam/registry.hpp"
-#include "world.hpp"
+#include "world_survey.hpp"
 
 namespace wallslam::sinks {
 
@@ -64,16 +64,12 @@ class MapWriter : public Node {
       return;
     }
     const Params& p = ctx_.params();
+    const map::MapFile as_written = map::map_from_message(*last_);
     MapScene scene;
-    scene.map = map::map_from_message(*last_);
     scene.covariance = p.get_bool("covariance");
     scene.px_per_m = p.get_double("px_per_m");
     const Pose2 t = p.get_string("align") == "first" ? first_alignment() : Pose2{};
-    for (auto& q : scene.map.points) {
-      q.xy = t.transform(q.xy);
-      const Eigen::Matrix2d r = Eigen::Rotation2Dd(t.theta).toRotationMatrix();
-      q.cov = r * q.cov * r.transpose();
-    }
+    scene.map = eval::moved_map(as_written, t);
     for (const auto& s : path_) {
       scene.path.push_back(t.transform(s.pose.position()));
       auto scan = scans_.find(s.utime);
@@ -85,9 +81,9 @@ class MapWriter : public Node {
     if (!p.get_string("world").empty()) {
       const sim::World world = sim::load_world(p.get_string("world"));
       for (const auto& w : world.survey_walls()) scene.survey.push_back({w.a, w.b});
-      if (!truth_.empty()) write_evaluation(map::map_from_message(*last_), world);
+      if (!truth_.empty()) write_evaluation(as_written, world);
     }
-    write(p.get_string("json_file"), [&](const std::string& f) { io::write_file_atomic(f, map::map_to_json(scene.map)); });
+    write_text(p.get_string("json_file"), map::map_to_json(scene.map));
     write(p.get_string("png_file"), [&](const std::string& f) { write_map_png(scene, f); });
     write(p.get_string("svg_file"), [&](const std::string& f) { write_map_svg(scene, f); });
     ctx_.metrics().count("map_walls", static_cast<int64_t>(scene.map.walls.size()));
@@ -121,21 +117,18 @@ class MapWriter : public Node {
       return out;
     };
     const auto truth = stamped(truth_);
-    eval::SurveyScene scene;
-    scene.survey = world.survey_walls();
-    for (const auto& b : world.buildings) scene.obstacles.push_back(b.footprint);
-    scene.path = eval::viewpoints(truth);
-    const auto report = eval::survey_report(map, scene, eval::trajectory_alignment(stamped(path_), truth));
-    write(ctx_.params().get_string("eval_file"),
-          [&](const std::string& f) { io::write_file_atomic(f, report.dump(2) + "\n"); });
+    const auto report =
+        eval::survey_report(map, sim::survey_scene(world, truth), eval::trajectory_alignment(stamped(path_), truth));
+    write_text(ctx_.params().get_string("eval_file"), report.dump(2) + "\n");
   }
 
+  // Files in the output folder, written atomically; an empty name: none.
   template <class Writer>
   void write(const std::string& name, Writer&& writer) const {
-    if (name.empty()) return;
-    io::AtomicOutput out(ctx_.output_dir() / name);
-    writer(out.temp_path().string());
-    out.commit();
+    if (!name.empty()) io::write_atomic(ctx_.output_dir() / name, writer);
+  }
+  void write_text(const std::string& name, const std::string& content) const {
+    if (!name.empty()) io::write_file_atomic(ctx_.output_dir() / name, content);
   }
 
   Pose2 first_alignment() const {

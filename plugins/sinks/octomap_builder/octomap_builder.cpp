@@ -62,15 +62,13 @@ class OctomapBuilder : public Node {
     m.count("leaves", static_cast<int64_t>(tree_.getNumLeafNodes()));
     const std::string bt = ctx_.params().get_string("bt_file");
     if (!bt.empty()) {
-      io::AtomicOutput out(ctx_.output_dir() / bt);
-      if (!write_quietly(out.temp_path().string())) throw std::runtime_error("cannot write " + bt);
-      out.commit();
+      io::write_atomic(ctx_.output_dir() / bt, [&](const std::string& f) {
+        if (!write_quietly(f)) throw std::runtime_error("cannot write " + bt);
+      });
     }
     const std::string png = ctx_.params().get_string("png_file");
     if (!png.empty()) {
-      io::AtomicOutput out(ctx_.output_dir() / png);
-      write_height_png(out.temp_path().string());
-      out.commit();
+      io::write_atomic(ctx_.output_dir() / png, [&](const std::string& f) { write_height_png(f); });
     }
   }
 

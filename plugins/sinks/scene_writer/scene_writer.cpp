@@ -60,9 +60,9 @@ class SceneWriter : public Node {
     scene.insert(line_strip(path_, {220, 40, 40}));
     if (!truth_.empty()) scene.insert(line_strip(truth_, {0, 0, 0}));
     if (!points_->empty()) scene.insert(points_);
-    io::AtomicOutput out(ctx_.output_dir() / ctx_.params().get_string("file"));
-    if (!scene.saveToFile(out.temp_path().string())) throw std::runtime_error("cannot write the scene");
-    out.commit();
+    io::write_atomic(ctx_.output_dir() / ctx_.params().get_string("file"), [&](const std::string& f) {
+      if (!scene.saveToFile(f)) throw std::runtime_error("cannot write the scene");
+    });
     ctx_.metrics().count("scene_walls", static_cast<int64_t>(last_->walls.size()));
   }
 

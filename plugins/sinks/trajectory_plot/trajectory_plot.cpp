@@ -84,9 +84,7 @@ class TrajectoryPlot : public Node {
       legend_line(i < int(labels.size()) ? labels[i] : "path", colors[i]);
     }
     canvas.scale_bar();
-    io::AtomicOutput out(ctx_.output_dir() / p.get_string("file"));
-    canvas.write(out.temp_path().string());
-    out.commit();
+    io::write_atomic(ctx_.output_dir() / p.get_string("file"), [&](const std::string& f) { canvas.write(f); });
   }
 
  private:

@@ -1,6 +1,6 @@
 # The simulation engine is a library (used by this plugin, the CLI's
 # simulate and eval-features commands, and the tests); the plugin wraps it.
-add_library(wallslam_sim SHARED world.cpp terrain.cpp scene.cpp simulation.cpp route.cpp world_render.cpp)
+add_library(wallslam_sim SHARED world.cpp terrain.cpp scene.cpp simulation.cpp route.cpp world_render.cpp world_survey.cpp)
 add_library(wallslam::sim ALIAS wallslam_sim)
 target_include_directories(wallslam_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(wallslam_sim PUBLIC wallslam::core PRIVATE ${OpenCV_LIBS})

@@ -25,4 +25,13 @@ class AtomicOutput {
   bool committed_ = false;
 };
 
+// `write(temporary_path)` with any API that writes a file by name, then the
+// file renamed into place; if `write` throws, nothing is left behind.
+template <class Writer>
+void write_atomic(const std::filesystem::path& target, Writer&& write) {
+  AtomicOutput out(target);
+  write(out.temp_path().string());
+  out.commit();
+}
+
 }  // namespace wallslam::core::io
