@@ -41,6 +41,8 @@ PointImage point_image(const Eigen::Vector3d& pose, const Vec2& point, const Sen
 WallPrediction predict_wall(const Eigen::Vector3d& pose, const Vec2& p0, const Vec2& p1, const SensorGeometry& s) {
   const PointImage a = point_image(pose, p0, s), b = point_image(pose, p1, s);
   WallPrediction w;
+  w.image[0] = a.q;
+  w.image[1] = b.q;
   const Vec2 d = b.q - a.q;
   const double len = d.norm();
   if (len < 1e-9) {

@@ -171,7 +171,6 @@ void SlamNode::apply_waiting_landmarks() {
 void SlamNode::end_scan(int64_t utime) {
   pending_pose_ = -1;
   pose_pub_.publish(slam_->pose_message(utime));
-  last_pose_utime_ = utime;
   ++scans_;
   after_scan(utime);
   if (map_every_ > 0 && scans_ % map_every_ == 0) publish_map(utime);
@@ -195,7 +194,7 @@ void SlamNode::finish() {
   if (!started_) return;
   // The map goes out complete.
   global_update("end_of_run");
-  publish_map(last_pose_utime_ >= 0 ? last_pose_utime_ : motion_utime_);
+  publish_map(motion_utime_);  // the last scan's pose went out at this time
   auto& m = ctx_.metrics();
   const WallSlamStats& st = slam_->stats();
   const FilterBackend& b = slam_->backend();

@@ -66,7 +66,7 @@ std::optional<double> WallSlam::distance(const Observation& o, const MapWall& w)
   if (!pred.valid) return std::nullopt;
   // The observed extent must lie on (or near) the map wall's extent.
   const Vec2 t(-std::sin(o.z.y()), std::cos(o.z.y()));
-  const double m0 = t.dot(point_image(pose, p0, o.geometry).q), m1 = t.dot(point_image(pose, p1, o.geometry).q);
+  const double m0 = t.dot(pred.image[0]), m1 = t.dot(pred.image[1]);
   const double o0 = t.dot(o.q[0]), o1 = t.dot(o.q[1]);
   const double gap = std::max(std::min(o0, o1) - std::max(m0, m1), std::min(m0, m1) - std::max(o0, o1));
   if (gap > options_.association_overlap) return std::nullopt;
@@ -82,13 +82,13 @@ WallDecision WallSlam::associate(const Observation& o, const std::vector<char>& 
     const auto d = distance(o, walls_[static_cast<std::size_t>(proposed)]);
     if (d && *d <= options_.gate_chi2) return {proposed};
   }
-  // Nearest neighbour among the walls around the observation.
+  // Nearest neighbour among the other walls around the observation.
   const Vec2 middle = 0.5 * (o.world[0] + o.world[1]);
   const double radius = 0.5 * (o.world[1] - o.world[0]).norm() + 10.0;
   int best = -1;
   double best_d = options_.gate_chi2;
   for (int id : grid_.near(middle, radius)) {
-    if (taken[static_cast<std::size_t>(id)]) continue;
+    if (id == proposed || taken[static_cast<std::size_t>(id)]) continue;
     const auto d = distance(o, walls_[static_cast<std::size_t>(id)]);
     if (d && *d <= best_d) {
       best_d = *d;
@@ -184,12 +184,12 @@ void WallSlam::update_endpoints(MapWall& w, const Observation& o) {
     const double seen = o.msg->end_bearing[e];
     const Eigen::Vector3d pose = backend_->pose();
     // The map end this is: the one whose bearing is closer.
-    const double b0 = predict_bearing(pose, backend_->point(w.p[0]), o.geometry).bearing;
-    const double b1 = predict_bearing(pose, backend_->point(w.p[1]), o.geometry).bearing;
-    const int k = std::abs(angle_diff(seen, b0)) <= std::abs(angle_diff(seen, b1)) ? 0 : 1;
+    const BearingPrediction ends[2] = {predict_bearing(pose, backend_->point(w.p[0]), o.geometry),
+                                       predict_bearing(pose, backend_->point(w.p[1]), o.geometry)};
+    const int k = std::abs(angle_diff(seen, ends[0].bearing)) <= std::abs(angle_diff(seen, ends[1].bearing)) ? 0 : 1;
     if (used[k]) continue;
     used[k] = true;
-    const BearingPrediction pred = predict_bearing(pose, backend_->point(w.p[k]), o.geometry);
+    const BearingPrediction& pred = ends[k];
     Eigen::VectorXd nu(1);
     nu(0) = angle_diff(seen, pred.bearing);
     Eigen::MatrixXd r(1, 1);

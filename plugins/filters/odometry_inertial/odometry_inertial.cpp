@@ -113,8 +113,8 @@ class OdometryInertial : public Node {
     m.count("extrapolated", extrapolated_);
     m.count("imu_outage_scans", imu_outage_scans_);
     m.count("odometry_gap_scans", gap_scans_);
-    if (weights_ > 0) m.set("mean_odometry_weight", weight_sum_ / double(weights_));
-    if (imu_wired_ && !imu_seen_) m.count("imu_never_seen", 1);
+    if (scans_ > 0) m.set("mean_odometry_weight", weight_sum_ / double(scans_));
+    if (imu_wired_ && !imu_seen()) m.count("imu_never_seen", 1);
     if (calibration_out_) {
       calibration_.close();
       calibration_out_->commit();
@@ -148,7 +148,6 @@ class OdometryInertial : public Node {
       integrator_.reset();
     }
     last_imu_ = m.utime;
-    imu_seen_ = true;
     integrator_.add(m.utime, {m.gyro[0], m.gyro[1], m.gyro[2]}, m.pitch, m.roll);
     tilt_.add(m.utime, m.pitch, m.roll);
     newest_data_ = std::max(newest_data_, m.utime);
@@ -166,10 +165,12 @@ class OdometryInertial : public Node {
     try_process();
   }
 
+  bool imu_seen() const { return last_imu_ != 0; }
+
   bool imu_covers(int64_t t) const {
     if (!imu_wired_ || mode_ == "odometry_only") return true;
     // A log without an inertial unit: odometry only, after a short wait.
-    if (!imu_seen_) return newest_data_ - t > imu_timeout_us_;
+    if (!imu_seen()) return newest_data_ - t > imu_timeout_us_;
     if (!integrator_.empty() && integrator_.newest_utime() >= t) return true;
     // An outage: the IMU has been silent while other data moved on.
     return newest_data_ - std::max(last_imu_, t) > imu_timeout_us_;
@@ -259,7 +260,7 @@ class OdometryInertial : public Node {
     if (dtheta_i) {
       if (mode_ == "fused") h = fuse_heading(dtheta_o, var_odometry, *dtheta_i, var_inertial);
       else if (mode_ == "inertial_heading") h = {*dtheta_i, var_inertial, 0.0};
-    } else if (imu_wired_ && imu_seen_ && mode_ != "odometry_only") {
+    } else if (imu_wired_ && imu_seen() && mode_ != "odometry_only") {
       out.flags |= msgs::motion_t::FLAG_IMU_OUTAGE;
       ++imu_outage_scans_;
     }
@@ -277,8 +278,7 @@ class OdometryInertial : public Node {
     out.dy = arc.dy;
     out.dtheta = arc.dtheta;
     out.odometry_weight = h.odometry_weight;
-    weight_sum_ += h.odometry_weight;
-    ++weights_;
+    weight_sum_ += h.odometry_weight;  // over scans_
     publish(out, {arc.dx, arc.dy, arc.dtheta}, arc.covariance);
     write_calibration(t0, t, dt, distance, dtheta_o, dtheta_i, h, var_odometry, var_inertial);
     const int64_t keep = t0 - 1000000;
@@ -358,8 +358,6 @@ class OdometryInertial : public Node {
   Eigen::Matrix3d pose_cov_ = Eigen::Matrix3d::Zero();
   int64_t scans_ = 0, extrapolated_ = 0, imu_outage_scans_ = 0, gap_scans_ = 0;
   double weight_sum_ = 0;
-  int64_t weights_ = 0;
-  bool imu_seen_ = false;
   double odometry_interval_s_ = 0;  // running average of the intervals between readings
   std::unique_ptr<io::AtomicOutput> calibration_out_;
   std::ofstream calibration_;

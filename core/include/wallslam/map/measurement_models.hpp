@@ -34,6 +34,7 @@ PointImage point_image(const Eigen::Vector3d& pose, const Vec2& point, const Sen
 struct WallPrediction {
   Eigen::Vector2d z;  // rho, alpha
   Eigen::Matrix<double, 2, 7> jacobian;
+  Vec2 image[2];      // the two points in the scan plane (as point_image)
   bool valid = true;  // false for degenerate walls (coincident ends)
 };
 WallPrediction predict_wall(const Eigen::Vector3d& pose, const Vec2& p0, const Vec2& p1, const SensorGeometry& s);

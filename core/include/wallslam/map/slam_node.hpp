@@ -35,9 +35,7 @@ class SlamNode : public core::Node {
   virtual void after_scan(int64_t /*utime*/) {}
   // What the backend adds to metrics.json.
   virtual void backend_metrics(core::NodeMetrics& /*metrics*/) const {}
-  WallSlam& slam() { return *slam_; }
   const WallSlam& slam() const { return *slam_; }
-  core::NodeContext& context() { return ctx_; }
   void global_update(const std::string& reason);
 
  private:
@@ -57,7 +55,6 @@ class SlamNode : public core::Node {
   bool walls_wired_ = false, started_ = false;
   int64_t motion_utime_ = 0;    // time of the last prediction
   int64_t pending_pose_ = -1;   // a scan whose walls have not come yet
-  int64_t last_pose_utime_ = -1;
   std::deque<core::msgs::landmark_observations_t> landmarks_;
   std::optional<Eigen::Vector3d> anchor_;
   std::unique_ptr<core::io::AtomicOutput> trace_output_;
