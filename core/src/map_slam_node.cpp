@@ -34,15 +34,13 @@ void add_slam_node_interface(PluginSpec& s) {
   s.param("initial_pose", std::vector<double>{0, 0, 0}, "m, m, rad", "Pose at the first scan").size(3);
   s.param("initial_sigma", std::vector<double>{0.0, 0.0, 0.0}, "m, m, deg",
           "Sigma of the initial pose (0: the map frame is the start pose)").size(3);
-  s.choice("anchor", "none", {"none", "ground_truth"},
-           "Map frame: none (initial_pose), or the first ground-truth pose (simulations: the map in the world frame)");
+  core::GroundTruthAnchor::declare(s, "initial_pose");
   s.param("trace_file", "", "",
           "If set, every measurement update as CSV (t,kind,feature,nu0,nu1,nis,accepted; output folder)");
   s.param("map_every", 0, "scans", "Publish the map every this many scans (0: only at the end)").min(0);
   s.subscribes_port<msgs::motion_t>("motion", "Dead-reckoned motion between scans, with tilt");
   s.subscribes_port<msgs::wall_observations_t>("walls", "Walls found in each scan", false);
   s.subscribes_port<msgs::landmark_observations_t>("landmarks", "Range-bearing point landmarks", false);
-  s.subscribes_port<msgs::ground_truth_t>("ground_truth", "True poses: only the first, for anchor=ground_truth", false);
   s.subscribes_port<msgs::trigger_t>("trigger", "Requests for a global update (compressed filter)", false);
   s.publishes_port<msgs::pose_prior_t>("prior", "Predicted pose and nearby map walls, before each scan's walls");
   s.publishes_port<msgs::pose_t>("pose", "Estimated pose with covariance, after each scan");
@@ -79,7 +77,8 @@ SlamNode::SlamNode(core::NodeContext& ctx, const BackendFactory& make_backend)
     : ctx_(ctx),
       prior_pub_(ctx.publisher<msgs::pose_prior_t>("prior")),
       pose_pub_(ctx.publisher<msgs::pose_t>("pose")),
-      map_pub_(ctx.publisher<msgs::map_t>("map")) {
+      map_pub_(ctx.publisher<msgs::map_t>("map")),
+      anchor_(ctx) {
   const core::Params& p = ctx.params();
   std::unique_ptr<FilterBackend> backend = make_backend();
   backend->set_health_report([&ctx](const std::string& what) { ctx.metrics().fault("covariance", what); });
@@ -96,13 +95,6 @@ SlamNode::SlamNode(core::NodeContext& ctx, const BackendFactory& make_backend)
   ctx.subscribe<msgs::wall_observations_t>("walls", [this](const msgs::wall_observations_t& w) { on_walls(w); });
   ctx.subscribe<msgs::landmark_observations_t>("landmarks",
                                                [this](const msgs::landmark_observations_t& l) { on_landmarks(l); });
-  if (p.get_string("anchor") == "ground_truth") {
-    if (!ctx.subscribes("ground_truth"))
-      throw std::invalid_argument("node '" + ctx.name() + "': anchor=ground_truth needs the ground_truth port wired");
-    ctx.subscribe<msgs::ground_truth_t>("ground_truth", [this](const msgs::ground_truth_t& g) {
-      if (!anchor_) anchor_ = Eigen::Vector3d(g.x, g.y, g.yaw);
-    });
-  }
   ctx.subscribe<msgs::trigger_t>("trigger", [this](const msgs::trigger_t& t) {
     global_update(t.reason.empty() ? "requested" : t.reason);
     publish_map(motion_utime_);
@@ -131,8 +123,8 @@ void SlamNode::on_motion(const msgs::motion_t& m) {
     const auto& s = ctx_.params().get_doubles("initial_sigma");
     const Eigen::Vector3d sigma(s[0], s[1], geometry::deg2rad(s[2]));
     Eigen::Vector3d start(x[0], x[1], x[2]);
-    if (ctx_.params().get_string("anchor") == "ground_truth") {
-      if (anchor_) start = *anchor_;
+    if (anchor_.wanted()) {
+      if (const auto& a = anchor_.pose()) start = Eigen::Vector3d(a->x, a->y, a->theta);
       else ctx_.metrics().fault("no_anchor", "no ground truth before the first motion; map frame at initial_pose");
     }
     slam_->start(start, sigma.cwiseAbs2().asDiagonal());

@@ -14,6 +14,7 @@
 
 #include "wallslam/error.hpp"
 #include "wallslam/geometry/pose2.hpp"
+#include "wallslam/ground_truth_anchor.hpp"
 #include "wallslam/io/atomic_file.hpp"
 #include "wallslam/io/mrpt_convert.hpp"
 #include "wallslam/registry.hpp"
@@ -73,12 +74,9 @@ class MrptIcpSlam : public Node {
            "An icp-slam .ini ([ICP] and [MappingApplication] sections, as MRPT's app reads them); empty: MRPT's "
            "classic demo settings with every scan point registered");
     s.param("points_file", "icp_map.txt", "", "The built point map, x y per line (output folder; empty: none)");
-    s.choice("anchor", "none", {"none", "ground_truth"},
-             "ground_truth: put the builder's frame at the first ground-truth pose (simulations)");
+    GroundTruthAnchor::declare(s, "the origin");
     s.subscribes_port<msgs::odometry_t>("odometry", "Wheel odometry", false);
     s.subscribes_port<msgs::laser_scan_t>("scan", "Laser scans");
-    s.subscribes_port<msgs::ground_truth_t>("ground_truth", "True poses: only the first, for anchor=ground_truth",
-                                            false);
     s.publishes_port<msgs::pose_t>("pose", "The ICP-SLAM pose at each scan's time (covariance: MRPT's)");
     return s;
   }
@@ -86,18 +84,11 @@ class MrptIcpSlam : public Node {
   explicit MrptIcpSlam(NodeContext& ctx)
       : ctx_(ctx),
         pose_pub_(ctx.publisher<msgs::pose_t>("pose")),
-        wants_anchor_(ctx.params().get_string("anchor") == "ground_truth") {
+        anchor_(ctx) {
     configure(ctx.params().get_string("config_file"));
     builder_.initialize();
     ctx.subscribe<msgs::odometry_t>("odometry", [this](const msgs::odometry_t& m) { odometry_.push_back(m); });
     ctx.subscribe<msgs::laser_scan_t>("scan", [this](const msgs::laser_scan_t& m) { on_scan(m); });
-    if (wants_anchor_) {
-      if (!ctx.subscribes("ground_truth"))
-        throw std::invalid_argument("node '" + ctx.name() + "': anchor=ground_truth needs the ground_truth port wired");
-      ctx.subscribe<msgs::ground_truth_t>("ground_truth", [this](const msgs::ground_truth_t& g) {
-        if (!anchor_) anchor_ = Pose2{g.x, g.y, g.yaw};
-      });
-    }
   }
 
   void finish() override {
@@ -106,7 +97,7 @@ class MrptIcpSlam : public Node {
     if (file.empty()) return;
     std::vector<float> xs, ys;
     builder_.getCurrentMapPoints(xs, ys);
-    const Pose2 frame = anchor_.value_or(Pose2{});
+    const Pose2 frame = anchor_.pose().value_or(Pose2{});
     std::ostringstream points;
     for (std::size_t i = 0; i < xs.size(); ++i) {
       const Eigen::Vector2d q = frame.transform({xs[i], ys[i]});
@@ -140,7 +131,7 @@ class MrptIcpSlam : public Node {
       builder_.processObservation(io::to_mrpt(odometry_.front()));
       odometry_.pop_front();
     }
-    if (wants_anchor_ && !anchor_ && scans_ == 0)
+    if (anchor_.wanted() && !anchor_.pose() && scans_ == 0)
       ctx_.metrics().fault("no_anchor", "no ground truth before the first scan; frame at the origin");
     builder_.processObservation(io::to_mrpt(m));
     ++scans_;
@@ -152,7 +143,7 @@ class MrptIcpSlam : public Node {
     mrpt::poses::CPose3D mean;
     mrpt::math::CMatrixDouble66 cov;
     pdf->getCovarianceAndMean(cov, mean);
-    const Pose2 frame = anchor_.value_or(Pose2{});
+    const Pose2 frame = anchor_.pose().value_or(Pose2{});
     const Pose2 p = frame.compose(Pose2{mean.x(), mean.y(), mean.yaw()});
     msgs::pose_t out{};
     out.utime = utime;
@@ -178,8 +169,7 @@ class MrptIcpSlam : public Node {
   Publisher<msgs::pose_t> pose_pub_;
   mrpt::slam::CMetricMapBuilderICP builder_;
   std::deque<msgs::odometry_t> odometry_;
-  const bool wants_anchor_;
-  std::optional<Pose2> anchor_;
+  GroundTruthAnchor anchor_;
   int64_t scans_ = 0;
 };
 

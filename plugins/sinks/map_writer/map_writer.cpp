@@ -9,8 +9,9 @@
 #include <Eigen/Geometry>
 
 #include "map_drawing.hpp"
+#include "wallslam/clock.hpp"
 #include "wallslam/eval/map_report.hpp"
-#include "wallslam/geometry/pose2.hpp"
+#include "wallslam/geometry/stamped_pose2.hpp"
 #include "wallslam/io/atomic_file.hpp"
 #include "wallslam/registry.hpp"
 #include "world_survey.hpp"
@@ -68,7 +69,7 @@ class MapWriter : public Node {
     MapScene scene;
     scene.covariance = p.get_bool("covariance");
     scene.px_per_m = p.get_double("px_per_m");
-    const Pose2 t = p.get_string("align") == "first" ? first_alignment() : Pose2{};
+    const Pose2 t = p.get_string("align") == "first" ? geometry::first_pose_alignment(path_, truth_) : Pose2{};
     scene.map = eval::moved_map(as_written, t);
     for (const auto& s : path_) {
       scene.path.push_back(t.transform(s.pose.position()));
@@ -91,10 +92,7 @@ class MapWriter : public Node {
   }
 
  private:
-  struct Stamped {
-    int64_t utime;
-    Pose2 pose;
-  };
+  using Stamped = geometry::StampedPose2;
 
   // The points of a scan in the robot frame (planar, valid ranges only).
   static std::vector<Eigen::Vector2d> scan_points(const msgs::laser_scan_t& m) {
@@ -113,7 +111,7 @@ class MapWriter : public Node {
   void write_evaluation(const map::MapFile& map, const sim::World& world) const {
     const auto stamped = [](const std::vector<Stamped>& v) {
       std::vector<io::StampedPose> out;
-      for (const auto& s : v) out.push_back(io::StampedPose::from_euler(s.utime * 1e-6, s.pose.x, s.pose.y, 0, s.pose.theta, 0, 0));
+      for (const auto& s : v) out.push_back(io::StampedPose::from_euler(utime_to_seconds(s.utime), s.pose.x, s.pose.y, 0, s.pose.theta, 0, 0));
       return out;
     };
     const auto truth = stamped(truth_);
@@ -129,14 +127,6 @@ class MapWriter : public Node {
   }
   void write_text(const std::string& name, const std::string& content) const {
     if (!name.empty()) io::write_file_atomic(ctx_.output_dir() / name, content);
-  }
-
-  Pose2 first_alignment() const {
-    if (path_.empty() || truth_.empty()) return {};
-    const Stamped* best = &truth_.front();
-    for (const auto& s : truth_)
-      if (std::llabs(s.utime - path_.front().utime) < std::llabs(best->utime - path_.front().utime)) best = &s;
-    return best->pose.compose(path_.front().pose.inverse());
   }
 
   NodeContext& ctx_;

@@ -4,7 +4,7 @@
 #include <array>
 #include <memory>
 
-#include "wallslam/geometry/pose2.hpp"
+#include "wallslam/geometry/stamped_pose2.hpp"
 #include "wallslam/io/atomic_file.hpp"
 #include "wallslam/io/canvas.hpp"
 #include "wallslam/registry.hpp"
@@ -88,18 +88,10 @@ class TrajectoryPlot : public Node {
   }
 
  private:
-  struct Stamped {
-    int64_t utime;
-    Pose2 pose;
-  };
+  using Stamped = geometry::StampedPose2;
 
   void align_first(std::vector<Stamped>& path) const {
-    if (path.empty() || truth_.empty()) return;
-    // Ground truth nearest the path's first pose.
-    const Stamped* best = &truth_.front();
-    for (const auto& s : truth_)
-      if (std::llabs(s.utime - path.front().utime) < std::llabs(best->utime - path.front().utime)) best = &s;
-    const Pose2 t = best->pose.compose(path.front().pose.inverse());
+    const Pose2 t = geometry::first_pose_alignment(path, truth_);
     for (auto& s : path) s.pose = t.compose(s.pose);
   }
 

@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 
+#include "wallslam/ground_truth_anchor.hpp"
 #include "wallslam/io/atomic_file.hpp"
 #include "wallslam/map/wall_slam.hpp"
 #include "wallslam/plugin.hpp"
@@ -56,7 +57,7 @@ class SlamNode : public core::Node {
   int64_t motion_utime_ = 0;    // time of the last prediction
   int64_t pending_pose_ = -1;   // a scan whose walls have not come yet
   std::deque<core::msgs::landmark_observations_t> landmarks_;
-  std::optional<Eigen::Vector3d> anchor_;
+  core::GroundTruthAnchor anchor_;
   std::unique_ptr<core::io::AtomicOutput> trace_output_;
   std::ofstream trace_;
   int map_every_ = 0;
