@@ -37,7 +37,7 @@ double line_angle_diff(const Vec2& u, const Vec2& v) {
 // 0 not at all (range, field of view, line of sight past the obstacles; the
 // wall's own building may end the ray at the point), 1 in view, 2 in view
 // and sampled densely enough to show a line.
-int view(const Vec2& p, const Vec2& along, const Eigen::Vector3d& pose, const std::vector<geometry::Polygon>& obstacles,
+int view(const Vec2& p, const Vec2& along, const Eigen::Vector3d& pose, const std::vector<Segment>& obstacle_edges,
          const SurveyOptions& o) {
   const Vec2 from = pose.head<2>();
   const Vec2 d = p - from;
@@ -45,9 +45,8 @@ int view(const Vec2& p, const Vec2& along, const Eigen::Vector3d& pose, const st
   if (r > o.max_range || r < 0.1) return 0;
   if (std::abs(geometry::angle_diff(std::atan2(d.y(), d.x()), pose.z())) > o.fov / 2) return 0;
   const Segment ray{from, from + d * ((r - 0.05) / r)};
-  for (const auto& poly : obstacles)
-    for (const auto& e : geometry::polygon_edges(poly))
-      if (geometry::segments_intersect(ray, e)) return 0;
+  for (const auto& e : obstacle_edges)
+    if (geometry::segments_intersect(ray, e)) return 0;
   // Beams r * spacing apart across the ray land 1/sin(grazing) further apart on the wall.
   const double grazing = std::abs(geometry::cross(along.normalized(), d / r));
   return r * o.beam_spacing <= o.max_point_spacing * grazing ? 2 : 1;
@@ -58,6 +57,32 @@ int view(const Vec2& p, const Vec2& along, const Eigen::Vector3d& pose, const st
 SurveyMetrics survey_metrics(const map::MapFile& map, const std::vector<Segment>& survey,
                              const std::vector<geometry::Polygon>& obstacles,
                              const std::vector<Eigen::Vector3d>& path, const SurveyOptions& o) {
+  return sampled_survey_metrics(map, survey, sample_survey(survey, obstacles, path, o), o);
+}
+
+std::vector<SurveySample> sample_survey(const std::vector<Segment>& survey,
+                                        const std::vector<geometry::Polygon>& obstacles,
+                                        const std::vector<Eigen::Vector3d>& path, const SurveyOptions& o) {
+  std::vector<Segment> edges;
+  for (const auto& poly : obstacles)
+    for (const auto& e : geometry::polygon_edges(poly)) edges.push_back(e);
+  std::vector<SurveySample> samples;
+  for (std::size_t k = 0; k < survey.size(); ++k) {
+    const Segment& s = survey[k];
+    const int n = std::max(1, static_cast<int>(std::ceil(s.length() / o.sample_step)));
+    const double piece = s.length() / n;
+    for (int i = 0; i < n; ++i) {
+      const Vec2 p = s.a + (s.b - s.a) * ((i + 0.5) / n);
+      int best = path.empty() ? 2 : 0;
+      for (std::size_t j = 0; j < path.size() && best < 2; ++j) best = std::max(best, view(p, s.b - s.a, path[j], edges, o));
+      samples.push_back({p, k, piece, best});
+    }
+  }
+  return samples;
+}
+
+SurveyMetrics sampled_survey_metrics(const map::MapFile& map, const std::vector<Segment>& survey,
+                                     const std::vector<SurveySample>& samples, const SurveyOptions& o) {
   SurveyMetrics m;
   std::vector<Segment> walls;
   for (const auto& w : map.walls)
@@ -98,27 +123,21 @@ SurveyMetrics survey_metrics(const map::MapFile& map, const std::vector<Segment>
   m.endpoint_err_p90 = quantile(end_errors, 0.9);
 
   // Coverage of the survey wall length the path could see.
-  for (const auto& s : survey) {
-    const int n = std::max(1, static_cast<int>(std::ceil(s.length() / o.sample_step)));
-    const double piece = s.length() / n;
-    for (int i = 0; i < n; ++i) {
-      const Vec2 p = s.a + (s.b - s.a) * ((i + 0.5) / n);
-      int best = path.empty() ? 2 : 0;
-      for (std::size_t k = 0; k < path.size() && best < 2; ++k) best = std::max(best, view(p, s.b - s.a, path[k], obstacles, o));
-      if (best == 0) continue;
-      bool mapped = false;
-      for (const auto& w : walls)
-        if (geometry::point_segment_distance(p, w) <= o.coverage_distance &&
-            line_angle_diff(w.b - w.a, s.b - s.a) <= o.match_angle) {
-          mapped = true;
-          break;
-        }
-      m.in_range_length += piece;
-      if (mapped) m.in_range_mapped += piece;
-      if (best < 2) continue;
-      m.seen_length += piece;
-      if (mapped) m.mapped_length += piece;
-    }
+  for (const auto& sample : samples) {
+    if (sample.view == 0) continue;
+    const Segment& s = survey[sample.wall];
+    bool mapped = false;
+    for (const auto& w : walls)
+      if (geometry::point_segment_distance(sample.p, w) <= o.coverage_distance &&
+          line_angle_diff(w.b - w.a, s.b - s.a) <= o.match_angle) {
+        mapped = true;
+        break;
+      }
+    m.in_range_length += sample.length;
+    if (mapped) m.in_range_mapped += sample.length;
+    if (sample.view < 2) continue;
+    m.seen_length += sample.length;
+    if (mapped) m.mapped_length += sample.length;
   }
   return m;
 }

@@ -39,9 +39,9 @@ nlohmann::ordered_json survey_report(const map::MapFile& map, const SurveyScene&
                                      const std::optional<geometry::Pose2>& trajectory_motion,
                                      const SurveyOptions& options) {
   nlohmann::ordered_json j;
-  const auto measure = [&](const map::MapFile& m) {
-    return survey_metrics(m, scene.survey, scene.obstacles, scene.path, options);
-  };
+  // What the path saw is the same in every frame of the map.
+  const std::vector<SurveySample> samples = sample_survey(scene.survey, scene.obstacles, scene.path, options);
+  const auto measure = [&](const map::MapFile& m) { return sampled_survey_metrics(m, scene.survey, samples, options); };
   const SurveyMetrics s = measure(map);
   j["map_walls"] = s.map_walls;
   j["map_walls_on_survey"] = s.matched_walls;

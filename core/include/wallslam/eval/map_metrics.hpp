@@ -45,6 +45,22 @@ SurveyMetrics survey_metrics(const map::MapFile& map, const std::vector<geometry
                              const std::vector<geometry::Polygon>& obstacles,
                              const std::vector<Eigen::Vector3d>& path, const SurveyOptions& options = {});
 
+// The survey walls sampled every `sample_step`, each sample with how well
+// the path saw it. It does not depend on the map: sampled once, the survey
+// measures several maps (or one map in several frames) at the cost of the
+// map test alone.
+struct SurveySample {
+  geometry::Vec2 p;
+  std::size_t wall = 0;  // index into the survey
+  double length = 0;     // m of survey wall it stands for
+  int view = 0;          // 0 unseen, 1 in range and view, 2 also sampled densely enough to show a line
+};
+std::vector<SurveySample> sample_survey(const std::vector<geometry::Segment>& survey,
+                                        const std::vector<geometry::Polygon>& obstacles,
+                                        const std::vector<Eigen::Vector3d>& path, const SurveyOptions& options = {});
+SurveyMetrics sampled_survey_metrics(const map::MapFile& map, const std::vector<geometry::Segment>& survey,
+                                     const std::vector<SurveySample>& samples, const SurveyOptions& options = {});
+
 // The rigid motion that moves the map's walls onto the survey walls
 // (point-to-line ICP over points sampled along the map walls, each matched
 // to the nearest survey wall this close and parallel to it). A SLAM map's
