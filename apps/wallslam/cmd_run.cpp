@@ -52,6 +52,7 @@ void print_bench(const core::RunReport& report) {
   std::cout << "sim_duration_s     " << core::utime_to_seconds(report.last_utime - report.first_utime) << "\n"
             << "wall_s             " << report.wall_seconds << "\n"
             << "real_time_factor   " << report.real_time_factor << "\n"
+            << "processing_rtf     " << report.processing_real_time_factor << "  (without the sources' own time)\n"
             << "source_steps       " << report.source_steps << "\n";
 }
 

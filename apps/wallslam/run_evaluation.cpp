@@ -53,7 +53,8 @@ std::map<std::string, std::string> summarize_run(const fs::path& dir, const std:
     std::ifstream in(dir / "metrics.json");
     try {
       const auto j = nlohmann::json::parse(in);
-      if (j.contains("real_time_factor")) row["real_time_factor"] = number(j["real_time_factor"].get<double>());
+      for (const char* key : {"real_time_factor", "processing_real_time_factor"})
+        if (j.contains(key)) row[key] = number(j[key].get<double>());
     } catch (const std::exception&) {
     }
   }

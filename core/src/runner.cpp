@@ -241,8 +241,10 @@ void write_metrics(const fs::path& file, const PipelinePlan& plan, const std::ve
   j["nodes"] = per_node;
   if (with_timing) {
     j["real_time_factor"] = report.real_time_factor;
+    j["processing_real_time_factor"] = report.processing_real_time_factor;
     nlohmann::ordered_json t;
     t["wall_s"] = report.wall_seconds;
+    t["source_s"] = report.source_seconds;
     for (const auto& i : nodes) t["stages"][i.plan->name] = i.metrics->timing_json();
     j["timing"] = t;
   }
@@ -329,8 +331,11 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
   }
   report.wall_seconds = seconds_since(t0);
   if (options.progress) std::cerr << "\n";
-  report.real_time_factor = utime_to_seconds(report.last_utime - report.first_utime) /
-                            std::max(1e-9, report.wall_seconds);
+  const double duration = utime_to_seconds(report.last_utime - report.first_utime);
+  report.real_time_factor = duration / std::max(1e-9, report.wall_seconds);
+  for (const auto& i : nodes)
+    if (i.source) report.source_seconds += i.metrics->total_stage_seconds();
+  report.processing_real_time_factor = duration / std::max(1e-9, report.wall_seconds - report.source_seconds);
   for (const auto& i : nodes)
     for (const auto& [kind, n] : i.metrics->fault_counts()) report.total_faults += n;
   if (options.write_metrics) {

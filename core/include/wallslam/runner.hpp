@@ -41,6 +41,11 @@ struct RunReport {
   int64_t last_utime = 0;
   double wall_seconds = 0;
   double real_time_factor = 0;
+  // Time in the sources' own steps (reading a log, or simulating the robot
+  // and its sensors), and the real-time factor of everything else: what the
+  // processing would keep up with on a robot, where the sensors come free.
+  double source_seconds = 0;
+  double processing_real_time_factor = 0;
   uint64_t source_steps = 0;
   bool interrupted = false;
   int64_t total_faults = 0;
