@@ -142,55 +142,94 @@ SurveyMetrics sampled_survey_metrics(const map::MapFile& map, const std::vector<
   return m;
 }
 
-geometry::Pose2 align_map_to_survey(const map::MapFile& map, const std::vector<Segment>& survey,
-                                    const SurveyOptions& o) {
-  // Samples along the map walls with their wall's direction.
-  std::vector<std::pair<Vec2, Vec2>> samples;
+namespace {
+
+// Points sampled along the map walls, each with its wall's direction.
+using WallSample = std::pair<Vec2, Vec2>;
+
+std::vector<WallSample> wall_samples(const map::MapFile& map, double step) {
+  std::vector<WallSample> samples;
   for (const auto& w : map.walls) {
     const Vec2 a = map.end(w, 0), b = map.end(w, 1);
-    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / o.sample_step)));
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
     for (int i = 0; i <= n; ++i) samples.push_back({a + (b - a) * (double(i) / n), b - a});
   }
-  geometry::Pose2 total;
-  if (samples.size() < 3 || survey.empty()) return total;
-  constexpr int kIterations = 20;
-  for (int it = 0; it < kIterations; ++it) {
-    // Wide matches first (twice match_distance), the final ones within half
-    // of it; Cauchy weights, so that walls the survey does not have (cars,
-    // fences, the ground) pull little.
-    const double gate = o.match_distance * (0.5 + 1.5 * (kIterations - 1 - it) / (kIterations - 1));
-    constexpr double kScale = 0.2;  // m
-    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d g = Eigen::Vector3d::Zero();
-    int matched = 0;
-    for (const auto& [p0, dir0] : samples) {
-      const Vec2 p = total.transform(p0);
-      const Vec2 dir = Eigen::Rotation2Dd(total.theta) * dir0;
-      const Segment* best = nullptr;
-      double best_d = gate;
-      for (const auto& s : survey) {
-        if (line_angle_diff(dir, s.b - s.a) > o.match_angle) continue;
-        const double d = geometry::point_segment_distance(p, s);
-        if (d < best_d) {
-          best_d = d;
-          best = &s;
-        }
+  return samples;
+}
+
+// One Gauss-Newton system of the point-to-line fit at `motion`: samples
+// matched to the nearest parallel survey wall within `gate`, Cauchy
+// weights, so that walls the survey does not have (cars, fences, the
+// ground) pull little. `support` is the sum of the weights.
+struct FitSystem {
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();
+  int matched = 0;
+  double support = 0;
+};
+
+FitSystem fit_system(const std::vector<WallSample>& samples, const std::vector<Segment>& survey,
+                     const geometry::Pose2& motion, double gate, const SurveyOptions& o) {
+  constexpr double kScale = 0.2;  // m
+  FitSystem f;
+  for (const auto& [p0, dir0] : samples) {
+    const Vec2 p = motion.transform(p0);
+    const Vec2 dir = Eigen::Rotation2Dd(motion.theta) * dir0;
+    const Segment* best = nullptr;
+    double best_d = gate;
+    for (const auto& s : survey) {
+      if (line_angle_diff(dir, s.b - s.a) > o.match_angle) continue;
+      const double d = geometry::point_segment_distance(p, s);
+      if (d < best_d) {
+        best_d = d;
+        best = &s;
       }
-      if (!best) continue;
-      const Vec2 u = (best->b - best->a).normalized(), n(-u.y(), u.x());
-      const double r = n.dot(p - best->a);
-      const Eigen::Vector3d J(n.dot(Vec2(-p.y(), p.x())), n.x(), n.y());
-      const double w = 1.0 / (1.0 + (r / kScale) * (r / kScale));
-      H += w * J * J.transpose();
-      g += w * J * r;
-      ++matched;
     }
-    if (matched < 3) break;
-    const Eigen::Vector3d step = -(H + 1e-9 * Eigen::Matrix3d::Identity()).ldlt().solve(g);
+    if (!best) continue;
+    const Vec2 u = (best->b - best->a).normalized(), n(-u.y(), u.x());
+    const double r = n.dot(p - best->a);
+    const Eigen::Vector3d J(n.dot(Vec2(-p.y(), p.x())), n.x(), n.y());
+    const double w = 1.0 / (1.0 + (r / kScale) * (r / kScale));
+    f.H += w * J * J.transpose();
+    f.g += w * J * r;
+    f.support += w;
+    ++f.matched;
+  }
+  return f;
+}
+
+constexpr int kFitIterations = 20;
+
+// Wide matches first (twice match_distance), the final ones within half of it.
+double fit_gate(int iteration, const SurveyOptions& o) {
+  return o.match_distance * (0.5 + 1.5 * (kFitIterations - 1 - iteration) / (kFitIterations - 1));
+}
+
+geometry::Pose2 fit_from(const std::vector<WallSample>& samples, const std::vector<Segment>& survey,
+                         geometry::Pose2 total, const SurveyOptions& o) {
+  for (int it = 0; it < kFitIterations; ++it) {
+    const FitSystem f = fit_system(samples, survey, total, fit_gate(it, o), o);
+    if (f.matched < 3) break;
+    const Eigen::Vector3d step = -(f.H + 1e-9 * Eigen::Matrix3d::Identity()).ldlt().solve(f.g);
     total = geometry::Pose2{step(1), step(2), step(0)}.compose(total);
     if (step.norm() < 1e-9) break;
   }
   return total;
+}
+
+}  // namespace
+
+geometry::Pose2 align_map_to_survey(const map::MapFile& map, const std::vector<Segment>& survey,
+                                    const SurveyOptions& o, const std::optional<geometry::Pose2>& hint) {
+  const std::vector<WallSample> samples = wall_samples(map, o.sample_step);
+  if (samples.size() < 3 || survey.empty()) return {};
+  const geometry::Pose2 plain = fit_from(samples, survey, {}, o);
+  if (!hint) return plain;
+  const geometry::Pose2 hinted = fit_from(samples, survey, *hint, o);
+  const auto support = [&](const geometry::Pose2& m) {
+    return fit_system(samples, survey, m, fit_gate(kFitIterations - 1, o), o).support;
+  };
+  return support(hinted) > support(plain) ? hinted : plain;
 }
 
 std::vector<LandmarkTruth> read_mrpt_landmarks(const std::filesystem::path& file) {

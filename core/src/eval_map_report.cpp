@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include "wallslam/clock.hpp"
 #include "wallslam/eval/trajectory.hpp"
 
 namespace wallslam::eval {
@@ -23,6 +24,19 @@ std::optional<geometry::Pose2> trajectory_alignment(const std::vector<core::io::
   const auto pairs = associate(estimate, truth, max_dt);
   if (pairs.empty()) return std::nullopt;
   return alignment(pairs, Alignment::SE2);
+}
+
+std::vector<core::io::StampedPose> tum_poses(const std::vector<geometry::StampedPose2>& poses) {
+  std::vector<core::io::StampedPose> out;
+  out.reserve(poses.size());
+  for (const auto& s : poses)
+    out.push_back(core::io::StampedPose::from_euler(core::utime_to_seconds(s.utime), s.pose.x, s.pose.y, 0, s.pose.theta, 0, 0));
+  return out;
+}
+
+std::optional<geometry::Pose2> trajectory_alignment(const std::vector<geometry::StampedPose2>& estimate,
+                                                    const std::vector<geometry::StampedPose2>& truth, double max_dt) {
+  return trajectory_alignment(tum_poses(estimate), tum_poses(truth), max_dt);
 }
 
 namespace {
@@ -54,7 +68,7 @@ nlohmann::ordered_json survey_report(const map::MapFile& map, const SurveyScene&
     j["map_trajectory_rotation_deg"] = trajectory_motion->theta * 180 / M_PI;
     put_frame(measure(moved_map(map, *trajectory_motion)), "_trajectory_aligned", j);
   }
-  const geometry::Pose2 fit = align_map_to_survey(map, scene.survey, options);
+  const geometry::Pose2 fit = align_map_to_survey(map, scene.survey, options, trajectory_motion);
   j["map_align_rotation_deg"] = fit.theta * 180 / M_PI;
   j["map_align_shift_m"] = fit.position().norm();
   put_frame(measure(moved_map(map, fit)), "_aligned", j);

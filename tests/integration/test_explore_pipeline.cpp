@@ -32,6 +32,11 @@ TEST(ExplorePipeline, EveryStrategyDrivesSafelyAndComesHome) {
     const auto m = explore(dir, explorer, explorer, 240);
     for (const char* key : {"coverage_frac", "path_length_m", "duration_s", "collisions", "stuck_s", "home_distance_m"})
       EXPECT_TRUE(m.contains(key)) << key;
+    // With the truth wired, the coverage in the frame of the path alignment
+    // too: the lab's map keeps its frame, so it measures what the map as it
+    // is does, within a few walls' worth.
+    ASSERT_TRUE(m["coverage_frac_trajectory_aligned"].is_number());
+    EXPECT_NEAR(m["coverage_frac_trajectory_aligned"].get<double>(), m["coverage_frac"].get<double>(), 0.15);
     EXPECT_EQ(m["strategy"], explorer);
     EXPECT_EQ(m["collisions"].get<int>(), 0);
     EXPECT_GT(m["path_length_m"].get<double>(), 60.0);

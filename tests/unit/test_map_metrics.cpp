@@ -79,6 +79,30 @@ TEST(MapMetrics, TheRigidFitUndoesARotationOfTheWholeMap) {
   EXPECT_NEAR(survey_metrics(moved, survey(), {}, {}).coverage(), 1.0, 1e-9);
 }
 
+TEST(MapMetrics, AHintBringsTheFitWithinReachOfATurnTooLargeForICPAlone) {
+  // Six degrees about a point 100 m off: every wall 5 m or more away from
+  // its own, out of the matching gate.
+  const Pose2 turn = Pose2{100, 60, 0}.compose(Pose2{0, 0, 6.0 * M_PI / 180}).compose(Pose2{-100, -60, 0});
+  const auto m = map_of(turn);
+  const auto coverage_after = [&](const Pose2& fit) {
+    return survey_metrics(moved_map(m, fit), survey(), {}, {}).coverage();
+  };
+  EXPECT_LT(coverage_after(align_map_to_survey(m, survey())), 0.5);
+  // A hint half a degree and 0.3 m off (what a path alignment gives): the
+  // fit from there finds the exact inverse, and is preferred.
+  const Pose2 hint = Pose2{0.3, 0, 0.5 * M_PI / 180}.compose(turn.inverse());
+  const Pose2 fit = align_map_to_survey(m, survey(), {}, hint);
+  const Pose2 back = fit.compose(turn);
+  EXPECT_NEAR(back.theta, 0.0, 1e-4);
+  EXPECT_NEAR(back.position().norm(), 0.0, 5e-3);
+  EXPECT_NEAR(coverage_after(fit), 1.0, 1e-9);
+  // A useless hint does not spoil a fit ICP finds by itself.
+  const Pose2 small{0.0, 0.0, 0.5 * M_PI / 180};
+  const Pose2 far_hint{30, -30, 0.5};
+  const Pose2 kept = align_map_to_survey(map_of(small), survey(), {}, far_hint).compose(small);
+  EXPECT_NEAR(kept.theta, 0.0, 1e-4);
+}
+
 TEST(MapMetrics, TheFitIsNotPulledByWallsTheSurveyDoesNotHave) {
   // A map right as it is, plus a spurious wall parallel to the building's
   // south wall 1.5 m outside it (a fence, say): the fit stays put.

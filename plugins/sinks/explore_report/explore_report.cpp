@@ -68,12 +68,12 @@ class ExploreReport : public Node {
       state_ = m;
     });
     ctx.subscribe<msgs::pose_t>("pose", [this](const msgs::pose_t& m) {
-      path_.push_back({m.x, m.y});
+      path_.push_back({m.utime, geometry::Pose2{m.x, m.y, m.theta}});
     });
     ctx.subscribe<msgs::map_t>("map", [this](const msgs::map_t& m) { map_ = m; });
     ctx.subscribe<msgs::sim_status_t>("sim_status", [this](const msgs::sim_status_t& m) { sim_ = m; });
     ctx.subscribe<msgs::ground_truth_t>("ground_truth", [this](const msgs::ground_truth_t& m) {
-      truth_.push_back({m.x, m.y});
+      truth_.push_back({m.utime, geometry::Pose2{m.x, m.y, m.yaw}});
     });
   }
 
@@ -85,8 +85,8 @@ class ExploreReport : public Node {
     ExploreScene scene;
     for (int i = 0; i < 4; ++i) scene.region[static_cast<std::size_t>(i)] = state_->region[i];
     if (map_) scene.map = map::map_from_message(*map_);
-    scene.path = path_;
-    scene.truth = truth_;
+    scene.path = positions(path_);
+    scene.truth = positions(truth_);
     for (const auto& d : state_->points) scene.decisions.push_back({{d.x, d.y}, d.choices_total, d.choices_open});
     const std::string world = ctx_.params().get_string("world");
     if (!world.empty())
@@ -114,7 +114,10 @@ class ExploreReport : public Node {
     // degree of heading lost early puts far walls a metre off a map that is
     // right in itself), also moved onto the survey by its best rigid fit.
     const eval::SurveyMetrics m = eval::survey_metrics(scene.map, scene.survey, {}, {}, o);
-    const geometry::Pose2 fit = eval::align_map_to_survey(scene.map, scene.survey, o);
+    // And in the frame the ATE is measured in: moved as the estimated path
+    // aligns with the true one (no help from the survey).
+    const std::optional<geometry::Pose2> path_motion = eval::trajectory_alignment(path_, truth_);
+    const geometry::Pose2 fit = eval::align_map_to_survey(scene.map, scene.survey, o, path_motion);
     const eval::SurveyMetrics aligned = eval::survey_metrics(eval::moved_map(scene.map, fit), scene.survey, {}, {}, o);
     j["strategy"] = state_->strategy;
     j["status"] = state_->status;
@@ -122,6 +125,10 @@ class ExploreReport : public Node {
     else j["coverage_frac"] = nullptr;
     if (have_world) j["coverage_frac_aligned"] = aligned.coverage();
     else j["coverage_frac_aligned"] = nullptr;
+    if (have_world && path_motion)
+      j["coverage_frac_trajectory_aligned"] =
+          eval::survey_metrics(eval::moved_map(scene.map, *path_motion), scene.survey, {}, {}, o).coverage();
+    else j["coverage_frac_trajectory_aligned"] = nullptr;
     j["align_rotation_deg"] = fit.theta * 180 / M_PI;
     j["align_shift_m"] = fit.position().norm();
     j["survey_length_m"] = m.seen_length;
@@ -138,14 +145,21 @@ class ExploreReport : public Node {
     // The truth says how far from home the robot really ended; without it,
     // the estimate.
     const auto& track = truth_.size() > 1 ? truth_ : path_;
-    j["home_distance_m"] = track.size() > 1 ? (track.back() - track.front()).norm() : 0.0;
+    j["home_distance_m"] = track.size() > 1 ? (track.back().pose.position() - track.front().pose.position()).norm() : 0.0;
     j["decision_points"] = scene.decisions.size();
     j["map_walls"] = scene.map.walls.size();
     // The same figures in metrics.json, for batch summaries.
-    for (const char* key : {"coverage_frac", "coverage_frac_aligned", "path_length_m", "duration_s", "collisions",
+    for (const char* key : {"coverage_frac", "coverage_frac_aligned", "coverage_frac_trajectory_aligned", "path_length_m", "duration_s", "collisions",
                             "stuck_s", "home_distance_m"})
       if (j[key].is_number()) ctx_.metrics().set(key, j[key].get<double>());
     return j;
+  }
+
+  static std::vector<Vec2> positions(const std::vector<geometry::StampedPose2>& poses) {
+    std::vector<Vec2> out;
+    out.reserve(poses.size());
+    for (const auto& p : poses) out.push_back(p.pose.position());
+    return out;
   }
 
   static std::string format_percent(const nlohmann::ordered_json& v) {
@@ -158,7 +172,7 @@ class ExploreReport : public Node {
   std::optional<int64_t> first_state_;
   std::optional<msgs::map_t> map_;
   std::optional<msgs::sim_status_t> sim_;
-  std::vector<Vec2> path_, truth_;
+  std::vector<geometry::StampedPose2> path_, truth_;
 };
 
 }  // namespace wallslam::sinks

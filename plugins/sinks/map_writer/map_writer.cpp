@@ -9,7 +9,6 @@
 #include <Eigen/Geometry>
 
 #include "map_drawing.hpp"
-#include "wallslam/clock.hpp"
 #include "wallslam/eval/map_report.hpp"
 #include "wallslam/geometry/stamped_pose2.hpp"
 #include "wallslam/io/atomic_file.hpp"
@@ -109,14 +108,8 @@ class MapWriter : public Node {
 
   // The map (in its own frame) against the survey, seen from the true path.
   void write_evaluation(const map::MapFile& map, const sim::World& world) const {
-    const auto stamped = [](const std::vector<Stamped>& v) {
-      std::vector<io::StampedPose> out;
-      for (const auto& s : v) out.push_back(io::StampedPose::from_euler(utime_to_seconds(s.utime), s.pose.x, s.pose.y, 0, s.pose.theta, 0, 0));
-      return out;
-    };
-    const auto truth = stamped(truth_);
-    const auto report =
-        eval::survey_report(map, sim::survey_scene(world, truth), eval::trajectory_alignment(stamped(path_), truth));
+    const auto report = eval::survey_report(map, sim::survey_scene(world, eval::tum_poses(truth_)),
+                                            eval::trajectory_alignment(path_, truth_));
     write_text(ctx_.params().get_string("eval_file"), report.dump(2) + "\n");
   }
 

@@ -5,6 +5,7 @@
 // landmark positions.
 
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "wallslam/geometry/polygon.hpp"
@@ -65,9 +66,14 @@ SurveyMetrics sampled_survey_metrics(const map::MapFile& map, const std::vector<
 // (point-to-line ICP over points sampled along the map walls, each matched
 // to the nearest survey wall this close and parallel to it). A SLAM map's
 // frame is its own: an early heading error turns a map that is right in
-// itself; this measures the map apart from its frame.
+// itself; this measures the map apart from its frame. ICP only finds the
+// fit near where it starts (a 2.5 degree turn puts walls 100 m away 4 m
+// off): with a `hint` (say, the motion that aligns the estimated path with
+// the true one) it also starts from there and keeps the fit more of the map
+// supports.
 geometry::Pose2 align_map_to_survey(const map::MapFile& map, const std::vector<geometry::Segment>& survey,
-                                    const SurveyOptions& options = {});
+                                    const SurveyOptions& options = {},
+                                    const std::optional<geometry::Pose2>& hint = std::nullopt);
 
 struct LandmarkTruth {
   int id = -1;

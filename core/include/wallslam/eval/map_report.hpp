@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "wallslam/eval/map_metrics.hpp"
+#include "wallslam/geometry/stamped_pose2.hpp"
 #include "wallslam/io/tum.hpp"
 
 namespace wallslam::eval {
@@ -26,6 +27,12 @@ map::MapFile moved_map(const map::MapFile& map, const geometry::Pose2& motion);
 std::optional<geometry::Pose2> trajectory_alignment(const std::vector<core::io::StampedPose>& estimate,
                                                     const std::vector<core::io::StampedPose>& truth,
                                                     double max_dt = 0.05);
+// The same for planar poses as sinks collect them from messages.
+std::optional<geometry::Pose2> trajectory_alignment(const std::vector<geometry::StampedPose2>& estimate,
+                                                    const std::vector<geometry::StampedPose2>& truth,
+                                                    double max_dt = 0.05);
+// Planar poses as TUM poses (z, pitch and roll zero).
+std::vector<core::io::StampedPose> tum_poses(const std::vector<geometry::StampedPose2>& poses);
 
 struct SurveyScene {
   std::vector<geometry::Segment> survey;     // survey walls
