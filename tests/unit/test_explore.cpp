@@ -344,5 +344,27 @@ TEST(FrontierSearch, FindsTheWayOutOfTheBoxAndAPathToIt) {
   EXPECT_TRUE(f.search(g, {0, 0}, Region{-9, -9, 9, 9}).empty());
 }
 
+TEST(FrontierSearch, CellsDrivenOverStayPassableWhateverTheBeamsSayLater) {
+  // Out through the box's opening and on east; then something (the ground
+  // of a slope, say) is hit right across that way out.
+  OccupancyGrid g({-20, -20, 20, 20}, long_beams());
+  for (int i = 0; i < 3; ++i) g.insert(box_scan({0, 0}));
+  std::vector<Beam> across;
+  for (double y = -4; y <= 4; y += 0.25) across.push_back({{16, y}, {10.5, y}, true});
+  for (int i = 0; i < 3; ++i) g.insert(across);
+  FrontierSearch f;
+  const Eigen::Vector2i home = g.cell({0, 0});
+  f.plan(g, {18, 0});
+  EXPECT_TRUE(f.path_to(g, home).empty()) << "the hits close the opening";
+  for (double x = 0; x <= 18; x += 0.2) g.mark_driven({x, 0});
+  EXPECT_TRUE(g.driven(g.cell({12, 0}).x(), g.cell({12, 0}).y()));
+  f.plan(g, {18, 0});
+  EXPECT_TRUE(f.path_to(g, home).empty()) << "only when asked for";
+  f.plan(g, {18, 0}, /*through_driven=*/true);
+  const auto path = f.path_to(g, home);
+  ASSERT_GE(path.size(), 2u);
+  EXPECT_LT((path.back() - Vec2(0, 0)).norm(), 0.5);
+}
+
 }  // namespace
 }  // namespace wallslam::explore

@@ -266,6 +266,7 @@ void ExploreNode::on_pose(const msgs::pose_t& m) {
     path_length_ += (pose.position() - last_pose_->position()).norm();
   }
   last_pose_ = pose;
+  grid_.mark_driven(pose.position());
   if (auto it = scans_.find(m.utime); it != scans_.end()) {
     insert_scan(pose, m, it->second);
     scans_.erase(scans_.begin(), std::next(it));
@@ -331,7 +332,7 @@ std::vector<Vec2> ExploreNode::waypoints(const std::vector<Vec2>& path, double s
 void ExploreNode::plan_home(const Pose2& pose) {
   // Through the grid's free space; where it knows no way, the strategy's.
   home_planned_ = now_;
-  planner_.plan(grid_, pose.position());
+  planner_.plan(grid_, pose.position(), /*through_driven=*/true);
   auto path = planner_.path_to(grid_, grid_.cell(home_));
   if (!path.empty()) {
     home_route_ = waypoints(path, 3.0);

@@ -26,7 +26,7 @@ std::vector<bool> FrontierSearch::blocked(const OccupancyGrid& g, double radius)
   return out;
 }
 
-void FrontierSearch::dijkstra(const OccupancyGrid& g, const Eigen::Vector2i& start) {
+void FrontierSearch::dijkstra(const OccupancyGrid& g, const Eigen::Vector2i& start, bool through_driven) {
   const std::size_t n = static_cast<std::size_t>(g.nx()) * static_cast<std::size_t>(g.ny());
   dist_.assign(n, kInf);
   previous_.assign(n, -1);
@@ -48,8 +48,10 @@ void FrontierSearch::dijkstra(const OccupancyGrid& g, const Eigen::Vector2i& sta
       // Through free cells clear of obstacles only; but the robot may stand
       // close to a wall or on cells not yet seen, so near it those count.
       const bool near_robot = d < o_.inflation + 1.0;
-      if (!near_robot && (g.state(nx, ny) != OccupancyGrid::kFree || wall[static_cast<std::size_t>(j)])) continue;
-      if (near_robot && g.state(nx, ny) == OccupancyGrid::kOccupied) continue;
+      const bool driven = through_driven && g.driven(nx, ny);
+      if (!near_robot && !driven && (g.state(nx, ny) != OccupancyGrid::kFree || wall[static_cast<std::size_t>(j)]))
+        continue;
+      if (near_robot && !driven && g.state(nx, ny) == OccupancyGrid::kOccupied) continue;
       const float step = static_cast<float>(g.resolution() * (k < 4 ? 1.0 : M_SQRT2));
       if (d + step < dist_[static_cast<std::size_t>(j)]) {
         dist_[static_cast<std::size_t>(j)] = d + step;

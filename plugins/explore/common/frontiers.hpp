@@ -31,15 +31,19 @@ class FrontierSearch {
   // Distances from `robot` through free space; then the frontiers inside
   // `region` that can be reached, nearest first.
   std::vector<Frontier> search(const OccupancyGrid& grid, const Vec2& robot, const Region& region);
-  // Only the distances from `robot` (for path_to).
-  void plan(const OccupancyGrid& grid, const Vec2& robot) { dijkstra(grid, grid.cell(robot)); }
+  // Only the distances from `robot` (for path_to); with `through_driven`,
+  // the cells the robot drove over are passable whatever the beams said of
+  // them since (the way back to where it came from).
+  void plan(const OccupancyGrid& grid, const Vec2& robot, bool through_driven = false) {
+    dijkstra(grid, grid.cell(robot), through_driven);
+  }
   // After search(): the way to a cell (map-frame points, robot first), or
   // empty if it cannot be reached.
   std::vector<Vec2> path_to(const OccupancyGrid& grid, const Eigen::Vector2i& goal) const;
   double distance_to(const OccupancyGrid& grid, const Eigen::Vector2i& goal) const;
 
  private:
-  void dijkstra(const OccupancyGrid& grid, const Eigen::Vector2i& start);
+  void dijkstra(const OccupancyGrid& grid, const Eigen::Vector2i& start, bool through_driven = false);
   // Cells within `radius` of an occupied cell.
   std::vector<bool> blocked(const OccupancyGrid& grid, double radius) const;
   FrontierOptions o_;

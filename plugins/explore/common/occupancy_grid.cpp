@@ -10,6 +10,12 @@ OccupancyGrid::OccupancyGrid(const Region& area, GridOptions o) : o_(o), x0_(are
   ny_ = std::max(1, static_cast<int>(std::ceil((area.ymax - area.ymin) / o_.resolution)));
   logodds_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), 0.0f);
   hits_.assign(logodds_.size(), 0);
+  driven_.assign(logodds_.size(), false);
+}
+
+void OccupancyGrid::mark_driven(const Vec2& p) {
+  const Eigen::Vector2i c = cell(p);
+  if (inside(c.x(), c.y())) driven_[static_cast<std::size_t>(index(c.x(), c.y()))] = true;
 }
 
 Eigen::Vector2i OccupancyGrid::cell(const Vec2& p) const {

@@ -48,6 +48,12 @@ class OccupancyGrid {
   // Whether the straight line from a to b keeps `clearance` (m) from every
   // occupied cell.
   bool line_clear(const Vec2& a, const Vec2& b, double clearance) const;
+  // The robot stood here: the planner may pass the cell on the way home
+  // whatever the beams later say. A slope ahead that the tilted laser plane meets looks
+  // like a wall from the flat below it, which would otherwise cut the way
+  // back up to where the robot came from.
+  void mark_driven(const Vec2& p);
+  bool driven(int cx, int cy) const { return inside(cx, cy) && driven_[static_cast<std::size_t>(index(cx, cy))]; }
   // Cells known free / occupied (for reports).
   int count(State s) const;
 
@@ -58,6 +64,7 @@ class OccupancyGrid {
   int nx_, ny_;
   std::vector<float> logodds_;
   std::vector<uint8_t> hits_;
+  std::vector<bool> driven_;
 };
 
 }  // namespace wallslam::explore
