@@ -171,3 +171,21 @@ TEST(SimTerrain, AnalyticFeaturesShapeTheGround) {
   EXPECT_NEAR(terrain.gradient(5, 3).x(), 0.5, 1e-6);
   EXPECT_NEAR(terrain.height(-20, -20), -0.5, 1e-3);
 }
+
+TEST(SimRaycast, ARayAlongACoarseCellBorderStillReachesTheGround) {
+  // The terrain skips coarse cells (15 samples of 0.25 m) the ray passes
+  // above; x = 0 is one of their borders. A ray leaving it at 1e-10 rad
+  // once sat on the border, advancing by nothing.
+  sim::World w = flat_world();
+  w.terrain_resolution = 0.25;
+  sim::TerrainFeature plane;
+  plane.kind = sim::TerrainFeature::Kind::Plane;
+  plane.gradient = {0, std::tan(deg2rad(5))};
+  w.terrain.push_back(plane);
+  const sim::Terrain terrain(w);
+  for (double dx : {-1e-10, 1e-10, -1e-7, 0.0}) {
+    const auto s = terrain.intersect({0, 0, 1}, Eigen::Vector3d(dx, 1, 0).normalized(), 40);
+    ASSERT_TRUE(s.has_value()) << dx;
+    EXPECT_NEAR(*s, 1 / std::tan(deg2rad(5)), 0.05) << dx;
+  }
+}

@@ -237,47 +237,47 @@ std::optional<double> Terrain::intersect(const Eigen::Vector3d& o, const Eigen::
     const double s = -o.z() / d.z();
     return s <= max_s ? std::optional<double>(s) : std::nullopt;
   }
+  // March in steps of one grid sample in the horizontal, skipping the
+  // coarse cells the ray passes above. The coarse cells are walked by index
+  // (Amanatides & Woo), not found again from the position: a ray almost
+  // along a cell border would otherwise sit on it, advancing by nothing.
   const double cell = res_ * (kCoarse - 1);
-  // March in steps of one grid sample in the horizontal; skip coarse cells
-  // the ray passes above.
   const double step = dxy > 1e-9 ? res_ / dxy : max_s;
-  double s = 0, prev = above(0);
-  if (prev < 0) return 0.0;
+  if (above(0) < 0) return 0.0;
+  const double gx = (o.x() - x0_) / cell, gy = (o.y() - y0_) / cell;
+  int cx = static_cast<int>(std::floor(gx)), cy = static_cast<int>(std::floor(gy));
+  const int step_x = d.x() > 0 ? 1 : -1, step_y = d.y() > 0 ? 1 : -1;
+  const double inv_x = std::abs(d.x()) > 1e-12 ? cell / std::abs(d.x()) : 1e300;
+  const double inv_y = std::abs(d.y()) > 1e-12 ? cell / std::abs(d.y()) : 1e300;
+  double next_x = (d.x() > 0 ? (cx + 1 - gx) : (gx - cx)) * inv_x;  // ray length to the next x border
+  double next_y = (d.y() > 0 ? (cy + 1 - gy) : (gy - cy)) * inv_y;
+  double s = 0;
   while (s < max_s) {
-    const double x = o.x() + s * d.x(), y = o.y() + s * d.y();
-    const int cx = static_cast<int>(std::floor((x - x0_) / cell)), cy = static_cast<int>(std::floor((y - y0_) / cell));
-    // Distance along the ray to leave this coarse cell.
-    double leave = max_s - s;
-    if (dxy > 1e-9) {
-      const double bx = d.x() > 0 ? x0_ + (cx + 1) * cell - x : x - (x0_ + cx * cell);
-      const double by = d.y() > 0 ? y0_ + (cy + 1) * cell - y : y - (y0_ + cy * cell);
-      const double tx = std::abs(d.x()) > 1e-12 ? bx / std::abs(d.x()) : 1e300;
-      const double ty = std::abs(d.y()) > 1e-12 ? by / std::abs(d.y()) : 1e300;
-      leave = std::min(leave, std::min(tx, ty) + 1e-9);
-    }
-    const double z_low = o.z() + std::min(s * d.z(), (s + leave) * d.z());
-    if (z_low > cell_max(cx, cy) + 1e-6) {
-      s += leave;
-      prev = 1.0;
-      continue;
-    }
-    const double end = std::min(max_s, s + leave);
-    while (s < end) {
-      const double next = std::min(end, s + step);
-      const double f = above(next);
-      if (f <= 0) {
-        double lo = s, hi = next;
-        for (int i = 0; i < 20; ++i) {
-          const double mid = (lo + hi) / 2;
-          (above(mid) > 0 ? lo : hi) = mid;
+    const double end = std::min({next_x, next_y, max_s});
+    const double z_low = o.z() + std::min(s * d.z(), end * d.z());
+    if (z_low <= cell_max(cx, cy) + 1e-6) {
+      while (s < end) {
+        const double next = std::min(end, s + step);
+        if (above(next) <= 0) {
+          double lo = s, hi = next;
+          for (int i = 0; i < 20; ++i) {
+            const double mid = (lo + hi) / 2;
+            (above(mid) > 0 ? lo : hi) = mid;
+          }
+          return hi;
         }
-        return hi;
+        s = next;
       }
-      prev = f;
-      s = next;
+    }
+    s = end;
+    if (next_x < next_y) {
+      next_x += inv_x;
+      cx += step_x;
+    } else {
+      next_y += inv_y;
+      cy += step_y;
     }
   }
-  (void)prev;
   return std::nullopt;
 }
 
