@@ -1,5 +1,6 @@
 #include "wallslam/map/slam_node.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -38,6 +39,11 @@ void add_slam_node_interface(PluginSpec& s) {
   s.param("trace_file", "", "",
           "If set, every measurement update as CSV (t,kind,feature,nu0,nu1,nis,accepted; output folder)");
   s.param("map_every", 0, "scans", "Publish the map every this many scans (0: only at the end)").min(0);
+  s.param("heading_bias_time_constant", 150.0, "s",
+          "Learn the dead reckoning's heading-rate bias from the map's heading corrections over about this long, "
+          "and take it off each motion (0: off)").min(0);
+  s.param("heading_bias_max_deg_s", 0.02, "deg/s", "Largest heading-rate bias learned (and per-scan correction used)")
+      .min(1e-6);
   s.subscribes_port<msgs::motion_t>("motion", "Dead-reckoned motion between scans, with tilt");
   s.subscribes_port<msgs::wall_observations_t>("walls", "Walls found in each scan", false);
   s.subscribes_port<msgs::landmark_observations_t>("landmarks", "Range-bearing point landmarks", false);
@@ -71,6 +77,13 @@ WallSlamOptions slam_options(const core::Params& p) {
   return o;
 }
 
+HeadingBiasOptions heading_bias_options(const core::Params& p) {
+  HeadingBiasOptions o;
+  o.time_constant = p.get_double("heading_bias_time_constant");
+  o.max_rate = geometry::deg2rad(p.get_double("heading_bias_max_deg_s"));
+  return o;
+}
+
 }  // namespace
 
 SlamNode::SlamNode(core::NodeContext& ctx, const BackendFactory& make_backend)
@@ -78,7 +91,8 @@ SlamNode::SlamNode(core::NodeContext& ctx, const BackendFactory& make_backend)
       prior_pub_(ctx.publisher<msgs::pose_prior_t>("prior")),
       pose_pub_(ctx.publisher<msgs::pose_t>("pose")),
       map_pub_(ctx.publisher<msgs::map_t>("map")),
-      anchor_(ctx) {
+      anchor_(ctx),
+      heading_bias_(heading_bias_options(ctx.params())) {
   const core::Params& p = ctx.params();
   std::unique_ptr<FilterBackend> backend = make_backend();
   backend->set_health_report([&ctx](const std::string& what) { ctx.metrics().fault("covariance", what); });
@@ -130,12 +144,34 @@ void SlamNode::on_motion(const msgs::motion_t& m) {
     slam_->start(start, sigma.cwiseAbs2().asDiagonal());
     started_ = true;
   }
-  slam_->predict(m);
+  predict(m);
   motion_utime_ = m.utime;
   prior_pub_.publish(slam_->prior_message(m.utime));
   apply_waiting_landmarks();
   if (walls_wired_) pending_pose_ = m.utime;
   else end_scan(m.utime);
+}
+
+void SlamNode::predict(const msgs::motion_t& m) {
+  turn_ = {};
+  turn_.dt = m.prev_utime > 0 && m.utime > m.prev_utime ? (m.utime - m.prev_utime) * 1e-6 : 0.0;
+  turn_.odometry_weight = std::clamp(m.odometry_weight, 0.0, 1.0);
+  turn_.inertial = heading_bias_.enabled() && !(m.flags & msgs::motion_t::FLAG_IMU_OUTAGE);
+  if (!turn_.inertial) {
+    slam_->predict(m);
+    return;
+  }
+  msgs::motion_t corrected = m;
+  corrected.dtheta = heading_bias_.corrected_turn(m.dtheta, turn_.dt, turn_.odometry_weight);
+  slam_->predict(corrected);
+  turn_.predicted_heading = slam_->backend().pose()(2);
+}
+
+void SlamNode::learn_heading_bias() {
+  if (!turn_.inertial) return;
+  const double correction = geometry::angle_diff(slam_->backend().pose()(2), turn_.predicted_heading);
+  heading_bias_.observe(correction, turn_.dt, turn_.odometry_weight);
+  turn_.inertial = false;
 }
 
 void SlamNode::on_walls(const msgs::wall_observations_t& w) {
@@ -162,6 +198,7 @@ void SlamNode::apply_waiting_landmarks() {
 
 void SlamNode::end_scan(int64_t utime) {
   pending_pose_ = -1;
+  learn_heading_bias();
   pose_pub_.publish(slam_->pose_message(utime));
   ++scans_;
   after_scan(utime);
@@ -207,6 +244,7 @@ void SlamNode::finish() {
   m.count("landmark_updates", st.landmark_updates);
   m.count("landmarks_added", st.landmarks_added);
   if (st.wall_updates > 0) m.set("wall_nis_mean", st.wall_nis_sum / static_cast<double>(st.wall_updates));
+  if (heading_bias_.enabled()) m.set("heading_bias_deg_h", geometry::rad2deg(heading_bias_.bias()) * 3600);
   backend_metrics(m);
 }
 

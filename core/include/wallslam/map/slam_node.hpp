@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "wallslam/ground_truth_anchor.hpp"
+#include "wallslam/map/heading_bias_observer.hpp"
 #include "wallslam/io/atomic_file.hpp"
 #include "wallslam/map/wall_slam.hpp"
 #include "wallslam/plugin.hpp"
@@ -41,6 +42,8 @@ class SlamNode : public core::Node {
 
  private:
   void on_motion(const core::msgs::motion_t& m);
+  void predict(const core::msgs::motion_t& m);
+  void learn_heading_bias();
   void on_walls(const core::msgs::wall_observations_t& w);
   void on_landmarks(const core::msgs::landmark_observations_t& l);
   void apply_waiting_landmarks();
@@ -58,6 +61,13 @@ class SlamNode : public core::Node {
   int64_t pending_pose_ = -1;   // a scan whose walls have not come yet
   std::deque<core::msgs::landmark_observations_t> landmarks_;
   core::GroundTruthAnchor anchor_;
+  HeadingBiasObserver heading_bias_;
+  // The scan being processed: its interval, the odometry's share of its
+  // turn, and the heading right after its prediction.
+  struct ScanTurn {
+    double dt = 0, odometry_weight = 1, predicted_heading = 0;
+    bool inertial = false;
+  } turn_;
   std::unique_ptr<core::io::AtomicOutput> trace_output_;
   std::ofstream trace_;
   int map_every_ = 0;
