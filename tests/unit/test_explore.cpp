@@ -141,6 +141,39 @@ TEST(Avoidance, CommandsStayWithinTheLimits) {
   EXPECT_DOUBLE_EQ(a.steer({10, 0}, {{0.5, 0.0}, {0.5, 0.2}}, {}).v, 0.0);
 }
 
+TEST(Avoidance, TurnsOnTheSpotOnlyWhereTheCornersSweepClear) {
+  AvoidanceOptions o;
+  o.sweep_radius = 0.75;
+  o.max_turn_rate = 0.9;
+  const Avoidance a(o);
+  // Nothing near: the turn, within the limits.
+  const Command free = a.turn(2.0, {{3.0, 0.0}}, {});
+  EXPECT_DOUBLE_EQ(free.v, 0.0);
+  EXPECT_NEAR(free.w, 0.9, 1e-12);
+  // A bench the sonar sees by the front corner: back off first, no turn.
+  const Command back = a.turn(0.6, {}, {{0.45, 0.45}});
+  EXPECT_LT(back.v, 0.0);
+  EXPECT_DOUBLE_EQ(back.w, 0.0);
+  // Behind the rear corner: forward.
+  EXPECT_GT(a.turn(0.6, {{-0.5, -0.4}}, {}).v, 0.0);
+  // Something as close on the way out too: turning is all there is.
+  const Command boxed = a.turn(0.6, {{0.45, 0.45}}, {{-0.6, 0.2}});
+  EXPECT_DOUBLE_EQ(boxed.v, 0.0);
+  EXPECT_NEAR(boxed.w, 0.6, 1e-12);
+}
+
+TEST(Avoidance, ASonarEchoIsAheadIfItsConeReachesAhead) {
+  // An echo 0.8 m off at 50 degrees lies just outside the lane ahead on its
+  // bearing; 15 degrees nearer the axis (the cone's edge) it is in it.
+  const Vec2 echo(0.8 * std::cos(50 * M_PI / 180), 0.8 * std::sin(50 * M_PI / 180));
+  AvoidanceOptions wide;
+  wide.sonar_half_cone = 15 * M_PI / 180;
+  const double plain = Avoidance(AvoidanceOptions{}).steer({10, 0}, {}, {echo}).v;
+  const double coned = Avoidance(wide).steer({10, 0}, {}, {echo}).v;
+  EXPECT_GT(plain, 0.0);
+  EXPECT_LT(coned, 0.5 * plain);
+}
+
 TEST(ObstacleMemory, CarriesPointsByTheMotionAndReplacesWhatTheScanCovers) {
   ObstacleMemory m(40);
   m.replace(-M_PI / 2, M_PI / 2, {{5, 0}, {0.5, 3}});

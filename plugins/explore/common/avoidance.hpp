@@ -27,6 +27,9 @@ struct AvoidanceOptions {
   double turn_gain = 1.5;       // rad/s per rad of heading error
   double slow_radius = 1.5;     // m: below this clearance the speed falls linearly to 0 at min_clearance
   double min_clearance = 0.55;  // m from the robot's centre: stop going forward
+  double sweep_radius = 0.75;   // m: what turning on the spot sweeps (the body's half-diagonal and a margin)
+  double edge_speed = 0.15;     // m/s: moving out of the way before turning on the spot
+  double sonar_half_cone = 0;   // rad: an echo lies somewhere on its cone's arc, this far either side
 };
 
 struct Command {
@@ -42,10 +45,17 @@ class Avoidance {
   Vec2 push(const std::vector<Vec2>& laser, const std::vector<Vec2>& sonar) const;
   // Steering towards `goal` (robot frame) among the returns.
   Command steer(const Vec2& goal, const std::vector<Vec2>& laser, const std::vector<Vec2>& sonar) const;
-  // Turning on the spot by `rate` (sign: direction), within the limits.
-  Command turn(double rate) const;
+  // Turning on the spot by `rate` (sign: direction), within the limits;
+  // first, while a return lies within the sweep radius (the robot drives up
+  // to `min_clearance` of things, and its corners reach further), straight
+  // away from the nearest one, unless something is as close on that side.
+  Command turn(double rate, const std::vector<Vec2>& laser, const std::vector<Vec2>& sonar) const;
 
  private:
+  // The returns that can be in the way: the laser's, and each sonar echo
+  // at its bearing and at both edges of its cone (the sonar says how far,
+  // not where across the cone).
+  std::vector<Vec2> in_the_way(const std::vector<Vec2>& laser, const std::vector<Vec2>& sonar) const;
   AvoidanceOptions o_;
 };
 

@@ -89,6 +89,9 @@ ExploreNode::ExploreNode(core::NodeContext& ctx)
   a.sonar_weight = p.get_double("sonar_weight");
   a.max_speed = std::min(p.get_double("max_speed"), ctx.robot().base.max_speed);
   a.max_turn_rate = ctx.robot().base.max_turn_rate;
+  a.sweep_radius = 0.5 * std::hypot(ctx.robot().base.length, ctx.robot().base.width) + 0.1;
+  a.min_clearance = 0.5 * ctx.robot().base.length + 0.1;
+  a.sonar_half_cone = 0.5 * ctx.robot().sonar.cone;
   a.beam_spacing = ctx.robot().laser.beams > 1 ? ctx.robot().laser.fov / (ctx.robot().laser.beams - 1) : 0.0174533;
   avoidance_ = Avoidance(a);
   turn_rate_ = std::min(p.get_double("turn_rate"), a.max_turn_rate);
@@ -397,7 +400,7 @@ void ExploreNode::act(const Pose2& pose, const Action& a) {
   current_ = a;
   Command c;
   if (a.kind == Action::Drive) c = avoidance_.steer(pose.inverse_transform(a.goal), laser_.points(), sonar_.points());
-  if (a.kind == Action::Turn) c = avoidance_.turn(a.turn_rate);
+  if (a.kind == Action::Turn) c = avoidance_.turn(a.turn_rate, laser_.points(), sonar_.points());
   // Pinned against something (driving, yet not moving for a while): back
   // off straight for a moment, then the avoidance has room again.
   if (a.kind == Action::Drive && now_ >= backing_until_ && stalled(8, 0.2) && now_ - backed_at_ > 30'000'000) {
