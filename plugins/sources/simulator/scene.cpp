@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "grid_walk.hpp"
+
 namespace wallslam::sim {
 
 namespace {
@@ -108,16 +110,10 @@ RayHit Scene::cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double ma
 
   // Walk the grid (Amanatides & Woo) until a hit lies within the cell walked.
   ++ray_id_;
-  double gx = (o2.x() - x0_) / cell_, gy = (o2.y() - y0_) / cell_;
-  int cx = static_cast<int>(std::floor(gx)), cy = static_cast<int>(std::floor(gy));
-  const int step_x = d2.x() > 0 ? 1 : -1, step_y = d2.y() > 0 ? 1 : -1;
-  const double inv_x = std::abs(d2.x()) > 1e-12 ? cell_ / std::abs(d2.x()) : 1e300;
-  const double inv_y = std::abs(d2.y()) > 1e-12 ? cell_ / std::abs(d2.y()) : 1e300;
-  double next_x = (d2.x() > 0 ? (cx + 1 - gx) : (gx - cx)) * inv_x;
-  double next_y = (d2.y() > 0 ? (cy + 1 - gy) : (gy - cy)) * inv_y;
+  GridWalk walk(o2.x(), o2.y(), d2.x(), d2.y(), x0_, y0_, cell_);
   double t_enter = 0;
-  while (t_enter <= max_t && cx >= 0 && cy >= 0 && cx < nx_ && cy < ny_) {
-    for (int id : cells_[cell_index(cx, cy)]) {
+  while (t_enter <= max_t && walk.cx >= 0 && walk.cy >= 0 && walk.cx < nx_ && walk.cy < ny_) {
+    for (int id : cells_[cell_index(walk.cx, walk.cy)]) {
       if (mailbox_[id] == ray_id_) continue;
       mailbox_[id] = ray_id_;
       const Obstacle& ob = obstacles_[id];
@@ -126,16 +122,10 @@ RayHit Scene::cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double ma
         best = {*h / dxy, ob.kind, id};
       }
     }
-    const double t_exit = std::min(next_x, next_y);
+    const double t_exit = walk.leave();
     if (max_t <= t_exit) break;
     t_enter = t_exit;
-    if (next_x < next_y) {
-      next_x += inv_x;
-      cx += step_x;
-    } else {
-      next_y += inv_y;
-      cy += step_y;
-    }
+    walk.step();
   }
   return best;
 }

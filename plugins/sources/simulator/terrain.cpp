@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "grid_walk.hpp"
 #include "wallslam/error.hpp"
 #include "wallslam/geometry/angles.hpp"
 #include "wallslam/random.hpp"
@@ -244,18 +245,12 @@ std::optional<double> Terrain::intersect(const Eigen::Vector3d& o, const Eigen::
   const double cell = res_ * (kCoarse - 1);
   const double step = dxy > 1e-9 ? res_ / dxy : max_s;
   if (above(0) < 0) return 0.0;
-  const double gx = (o.x() - x0_) / cell, gy = (o.y() - y0_) / cell;
-  int cx = static_cast<int>(std::floor(gx)), cy = static_cast<int>(std::floor(gy));
-  const int step_x = d.x() > 0 ? 1 : -1, step_y = d.y() > 0 ? 1 : -1;
-  const double inv_x = std::abs(d.x()) > 1e-12 ? cell / std::abs(d.x()) : 1e300;
-  const double inv_y = std::abs(d.y()) > 1e-12 ? cell / std::abs(d.y()) : 1e300;
-  double next_x = (d.x() > 0 ? (cx + 1 - gx) : (gx - cx)) * inv_x;  // ray length to the next x border
-  double next_y = (d.y() > 0 ? (cy + 1 - gy) : (gy - cy)) * inv_y;
+  GridWalk walk(o.x(), o.y(), d.x(), d.y(), x0_, y0_, cell);
   double s = 0;
   while (s < max_s) {
-    const double end = std::min({next_x, next_y, max_s});
+    const double end = std::min(walk.leave(), max_s);
     const double z_low = o.z() + std::min(s * d.z(), end * d.z());
-    if (z_low <= cell_max(cx, cy) + 1e-6) {
+    if (z_low <= cell_max(walk.cx, walk.cy) + 1e-6) {
       while (s < end) {
         const double next = std::min(end, s + step);
         if (above(next) <= 0) {
@@ -270,13 +265,7 @@ std::optional<double> Terrain::intersect(const Eigen::Vector3d& o, const Eigen::
       }
     }
     s = end;
-    if (next_x < next_y) {
-      next_x += inv_x;
-      cx += step_x;
-    } else {
-      next_y += inv_y;
-      cy += step_y;
-    }
+    walk.step();
   }
   return std::nullopt;
 }
