@@ -25,7 +25,12 @@ std::atomic<bool>& interrupt_flag() {
   return flag;
 }
 
-extern "C" void wallslam_on_signal(int) { interrupt_flag().store(true); }
+// The first signal asks the run to stop after the current step and write
+// what it has; a second one, while that is pending (a step that does not
+// return), ends the process at once.
+extern "C" void wallslam_on_signal(int sig) {
+  if (interrupt_flag().exchange(true)) _exit(128 + sig);
+}
 
 void install_interrupt_handlers() {
   std::signal(SIGINT, wallslam_on_signal);

@@ -134,3 +134,44 @@ TEST(SlamPipeline, AMissingIcpConfigFileIsRefusedWithItsName) {
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("nope.ini"), std::string::npos) << r.err;
 }
+
+namespace {
+
+// The mock town route in the background, sent `signals` (kill arguments,
+// e.g. "-INT") one after another `gap` seconds apart, the first after
+// `after` seconds.
+CommandResult interrupted_run(const TempDir& dir, const std::vector<std::string>& signals, double after, double gap) {
+  std::string cmd = "'" + cli().string() + "' run '" + (share_dir() / "pipelines/slam_sim.yaml").string() +
+                    "' --out '" + (dir / "run").string() + "' -q & pid=$!; sleep " + std::to_string(after);
+  for (std::size_t i = 0; i < signals.size(); ++i)
+    cmd += (i ? "; sleep " + std::to_string(gap) : std::string()) + "; kill " + signals[i] + " $pid";
+  cmd += "; wait $pid";
+  return run_shell(cmd);
+}
+
+}  // namespace
+
+TEST(SlamPipeline, AnInterruptedRunWritesWhatItHas) {
+  // The full route takes several seconds; stopped after 2 s, every sink
+  // still writes its files, and metrics.json says the run was interrupted.
+  TempDir dir("slam_interrupted");
+  const auto r = interrupted_run(dir, {"-INT"}, 2.0, 0);
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  const auto m = nlohmann::json::parse(read_file(dir / "run" / "metrics.json"));
+  EXPECT_TRUE(m["interrupted"].get<bool>());
+  EXPECT_LT(m["sim_duration_s"].get<double>(), 1300.0);
+  EXPECT_GT(m["sim_duration_s"].get<double>(), 10.0);
+  for (const char* f : {"slam.tum", "ground_truth.tum", "map.json", "map.png", "map.3Dscene", "octomap.bt"})
+    EXPECT_GT(std::filesystem::file_size(dir / "run" / f), 0u) << f;
+  EXPECT_NO_THROW(nlohmann::json::parse(read_file(dir / "run" / "map.json")));
+}
+
+TEST(SlamPipeline, ASecondInterruptEndsTheRunAtOnce) {
+  TempDir dir("slam_interrupted_twice");
+  // The second comes while the sinks are still writing (the OctoMap alone
+  // takes longer than the gap): the process ends there, before metrics.json,
+  // which is written last.
+  const auto r = interrupted_run(dir, {"-INT", "-INT"}, 1.0, 0.05);
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "run" / "metrics.json"));
+}
