@@ -12,4 +12,11 @@ Pose2 first_pose_alignment(const std::vector<StampedPose2>& path, const std::vec
   return best->pose.compose(path.front().pose.inverse());
 }
 
+std::vector<Eigen::Vector2d> positions(const std::vector<StampedPose2>& poses) {
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(poses.size());
+  for (const auto& p : poses) out.push_back(p.pose.position());
+  return out;
+}
+
 }  // namespace wallslam::geometry

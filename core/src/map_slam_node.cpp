@@ -157,12 +157,8 @@ void SlamNode::predict(const msgs::motion_t& m) {
   turn_.dt = m.prev_utime > 0 && m.utime > m.prev_utime ? (m.utime - m.prev_utime) * 1e-6 : 0.0;
   turn_.odometry_weight = std::clamp(m.odometry_weight, 0.0, 1.0);
   turn_.inertial = heading_bias_.enabled() && !(m.flags & msgs::motion_t::FLAG_IMU_OUTAGE);
-  if (!turn_.inertial) {
-    slam_->predict(m);
-    return;
-  }
   msgs::motion_t corrected = m;
-  corrected.dtheta = heading_bias_.corrected_turn(m.dtheta, turn_.dt, turn_.odometry_weight);
+  if (turn_.inertial) corrected.dtheta = heading_bias_.corrected_turn(m.dtheta, turn_.dt, turn_.odometry_weight);
   slam_->predict(corrected);
   turn_.predicted_heading = slam_->backend().pose()(2);
 }

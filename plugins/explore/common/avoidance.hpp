@@ -52,10 +52,11 @@ class Avoidance {
   Command turn(double rate, const std::vector<Vec2>& laser, const std::vector<Vec2>& sonar) const;
 
  private:
-  // The returns that can be in the way: the laser's, and each sonar echo
-  // at its bearing and at both edges of its cone (the sonar says how far,
-  // not where across the cone).
-  std::vector<Vec2> in_the_way(const std::vector<Vec2>& laser, const std::vector<Vec2>& sonar) const;
+  // Calls `f` with every return that can be in the way: the laser's, and
+  // each sonar echo at its bearing and at both edges of its cone (the sonar
+  // says how far, not where across the cone).
+  template <class F>
+  void for_each_in_the_way(const std::vector<Vec2>& laser, const std::vector<Vec2>& sonar, F&& f) const;
   AvoidanceOptions o_;
 };
 

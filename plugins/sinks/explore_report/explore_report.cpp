@@ -85,8 +85,8 @@ class ExploreReport : public Node {
     ExploreScene scene;
     for (int i = 0; i < 4; ++i) scene.region[static_cast<std::size_t>(i)] = state_->region[i];
     if (map_) scene.map = map::map_from_message(*map_);
-    scene.path = positions(path_);
-    scene.truth = positions(truth_);
+    scene.path = geometry::positions(path_);
+    scene.truth = geometry::positions(truth_);
     for (const auto& d : state_->points) scene.decisions.push_back({{d.x, d.y}, d.choices_total, d.choices_open});
     const std::string world = ctx_.params().get_string("world");
     if (!world.empty())
@@ -113,12 +113,18 @@ class ExploreReport : public Node {
     // The map as it is; and, since a SLAM map's frame is its own (half a
     // degree of heading lost early puts far walls a metre off a map that is
     // right in itself), also moved onto the survey by its best rigid fit.
-    const eval::SurveyMetrics m = eval::survey_metrics(scene.map, scene.survey, {}, {}, o);
+    // The whole survey in the region counts (no path: every wall seen);
+    // sampled once for the three frames.
+    const std::vector<eval::SurveySample> samples = eval::sample_survey(scene.survey, {}, {}, o);
+    const auto measure = [&](const map::MapFile& map) {
+      return eval::sampled_survey_metrics(map, scene.survey, samples, o);
+    };
+    const eval::SurveyMetrics m = measure(scene.map);
     // And in the frame the ATE is measured in: moved as the estimated path
     // aligns with the true one (no help from the survey).
     const std::optional<geometry::Pose2> path_motion = eval::trajectory_alignment(path_, truth_);
     const geometry::Pose2 fit = eval::align_map_to_survey(scene.map, scene.survey, o, path_motion);
-    const eval::SurveyMetrics aligned = eval::survey_metrics(eval::moved_map(scene.map, fit), scene.survey, {}, {}, o);
+    const eval::SurveyMetrics aligned = measure(eval::moved_map(scene.map, fit));
     j["strategy"] = state_->strategy;
     j["status"] = state_->status;
     if (have_world) j["coverage_frac"] = m.coverage();
@@ -126,8 +132,7 @@ class ExploreReport : public Node {
     if (have_world) j["coverage_frac_aligned"] = aligned.coverage();
     else j["coverage_frac_aligned"] = nullptr;
     if (have_world && path_motion)
-      j["coverage_frac_trajectory_aligned"] =
-          eval::survey_metrics(eval::moved_map(scene.map, *path_motion), scene.survey, {}, {}, o).coverage();
+      j["coverage_frac_trajectory_aligned"] = measure(eval::moved_map(scene.map, *path_motion)).coverage();
     else j["coverage_frac_trajectory_aligned"] = nullptr;
     j["align_rotation_deg"] = fit.theta * 180 / M_PI;
     j["align_shift_m"] = fit.position().norm();
@@ -153,13 +158,6 @@ class ExploreReport : public Node {
                             "stuck_s", "home_distance_m"})
       if (j[key].is_number()) ctx_.metrics().set(key, j[key].get<double>());
     return j;
-  }
-
-  static std::vector<Vec2> positions(const std::vector<geometry::StampedPose2>& poses) {
-    std::vector<Vec2> out;
-    out.reserve(poses.size());
-    for (const auto& p : poses) out.push_back(p.pose.position());
-    return out;
   }
 
   static std::string format_percent(const nlohmann::ordered_json& v) {

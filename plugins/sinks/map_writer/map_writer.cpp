@@ -77,7 +77,7 @@ class MapWriter : public Node {
       const Pose2 at = t.compose(s.pose);
       for (const auto& q : scan->second) scene.scan_points.push_back(at.transform(q));
     }
-    for (const auto& s : truth_) scene.truth.push_back(s.pose.position());
+    scene.truth = geometry::positions(truth_);
     if (!p.get_string("world").empty()) {
       const sim::World world = sim::load_world(p.get_string("world"));
       for (const auto& w : world.survey_walls()) scene.survey.push_back({w.a, w.b});

@@ -96,8 +96,7 @@ class TrajectoryPlot : public Node {
   }
 
   static void draw(io::Canvas& canvas, const std::vector<Stamped>& path, cv::Scalar color, int thickness) {
-    std::vector<Eigen::Vector2d> pts;
-    for (const auto& s : path) pts.push_back(s.pose.position());
+    const std::vector<Eigen::Vector2d> pts = geometry::positions(path);
     if (pts.size() > 1) canvas.polyline(pts, color, thickness);
   }
 

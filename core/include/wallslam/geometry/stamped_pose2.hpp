@@ -19,4 +19,7 @@ struct StampedPose2 {
 // frame drawn in the world's.
 Pose2 first_pose_alignment(const std::vector<StampedPose2>& path, const std::vector<StampedPose2>& truth);
 
+// The poses' positions, in order (paths to draw).
+std::vector<Eigen::Vector2d> positions(const std::vector<StampedPose2>& poses);
+
 }  // namespace wallslam::geometry
