@@ -1,6 +1,8 @@
-# libwallslam_core: the plugin API, registry, pipeline, bus, geometry, map and
-# evaluation code every plugin and the CLI share. MRPT-free, so third-party
-# plugins need only LCM, Eigen and yaml-cpp.
+# libwallslam_core: the kernel every plugin and the CLI share: the plugin
+# API, registry, pipeline, bus, messages, geometry, the map file, io and
+# evaluation. MRPT-free and OpenCV-free, so third-party plugins need only
+# LCM, Eigen and yaml-cpp. Beside it, two adapters in their own libraries:
+# mrpt/ (rawlogs and MRPT types) and canvas/ (pictures with OpenCV).
 file(GLOB WALLSLAM_MESSAGES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/msgs/*.lcm")
 wallslam_lcm_gen(wallslam_msgs
   OUTPUT_DIR "${CMAKE_BINARY_DIR}/generated"
@@ -28,12 +30,5 @@ install(DIRECTORY include/wallslam DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY "${CMAKE_BINARY_DIR}/generated/wallslam_msgs" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${WALLSLAM_MESSAGES} DESTINATION "${CMAKE_INSTALL_DATADIR}/wallslam/msgs")
 
-# libwallslam_mrpt: MRPT at the I/O edge (rawlogs, conversions).
-file(GLOB MRPT_IO_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src_mrpt/*.cpp")
-add_library(wallslam_mrpt SHARED ${MRPT_IO_SOURCES})
-add_library(wallslam::mrpt ALIAS wallslam_mrpt)
-set_target_properties(wallslam_mrpt PROPERTIES EXPORT_NAME mrpt
-  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-find_package(ZLIB REQUIRED)
-target_link_libraries(wallslam_mrpt PUBLIC wallslam_core mrpt::obs PRIVATE ZLIB::ZLIB)
-install(TARGETS wallslam_mrpt EXPORT wallslamTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+add_subdirectory(mrpt)
+add_subdirectory(canvas)

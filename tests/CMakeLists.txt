@@ -56,3 +56,11 @@ foreach(src IN LISTS BENCHMARKS)
   add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.001 --benchmark_filter=.)
   set_tests_properties(${name}_smoke PROPERTIES TIMEOUT 300 LABELS bench)
 endforeach()
+
+# The wall extractor against the simulator's truth (a development tool).
+add_executable(eval_features bench/eval_features/eval_features.cpp bench/eval_features/feature_evaluation.cpp)
+target_link_libraries(eval_features PRIVATE wallslam::sim wallslam::walls wallslam::endpoints CLI11::CLI11)
+add_test(NAME eval_features_smoke
+  COMMAND eval_features ${CMAKE_SOURCE_DIR}/share/worlds/test_yard.yaml --route ${CMAKE_SOURCE_DIR}/share/worlds/test_yard_route.yaml --scans 40)
+set_tests_properties(eval_features_smoke PROPERTIES TIMEOUT 300 LABELS bench
+  PASS_REGULAR_EXPRESSION "\"recall\"")

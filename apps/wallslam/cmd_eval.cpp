@@ -133,8 +133,8 @@ void map_metrics(const EvalArgs& a, const std::vector<core::io::StampedPose>& gt
     j["landmark_err_max_m"] = lm.err_max;
   }
   if (!a.world.empty()) {
-    const sim::World world = sim::load_world(a.world);
-    const auto report = eval::survey_report(m, sim::survey_scene(world, gt), trajectory_motion);
+    const world::World world = world::load_world(a.world);
+    const auto report = eval::survey_report(m, world::survey_scene(world, gt), trajectory_motion);
     for (const auto& [k, v] : report.items()) j[k] = v;
   }
 }

@@ -22,7 +22,6 @@ CommandFn add_plugins_command(CLI::App& app);
 CommandFn add_simulate_command(CLI::App& app);
 CommandFn add_eval_command(CLI::App& app);
 CommandFn add_batch_command(CLI::App& app);
-CommandFn add_eval_features_command(CLI::App& app);
 
 // Prints "wallslam: error: <one line>" to stderr.
 void print_error(const std::string& message);

@@ -33,7 +33,6 @@ int main(int argc, char** argv) {
   add(add_simulate_command);
   add(add_eval_command);
   add(add_batch_command);
-  add(add_eval_features_command);
 
   try {
     app.parse(argc, argv);

@@ -14,10 +14,10 @@
 
 #include "cekf_backend.hpp"
 #include "ekf_backend.hpp"
-#include "wallslam/map/measurement_models.hpp"
+#include "measurement_models.hpp"
 
 using namespace wallslam;
-using map::Vec2;
+using filters::Vec2;
 
 namespace {
 
@@ -45,37 +45,37 @@ MapLayout layout(int n) {
 
 // Puts every point of the layout into the filter at once (the state a long
 // run leaves behind), correlated with the pose.
-std::vector<int> fill(map::FilterBackend& f, const MapLayout& m) {
+std::vector<int> fill(filters::FilterBackend& f, const MapLayout& m) {
   f.reset({0, 0, 0}, Eigen::Vector3d(0.01, 0.01, 1e-4).asDiagonal());
   const Eigen::Index k = static_cast<Eigen::Index>(2 * m.points.size());
   Eigen::MatrixXd g = Eigen::MatrixXd::Zero(k, 3);
   for (Eigen::Index i = 0; i < k / 2; ++i) g.block<2, 2>(2 * i, 0).setIdentity();
-  return f.add_points(m.points, g, 0.04 * Eigen::MatrixXd::Identity(k, k), map::InitMethod::Full, 0);
+  return f.add_points(m.points, g, 0.04 * Eigen::MatrixXd::Identity(k, k), filters::InitMethod::Full, 0);
 }
 
-map::SensorGeometry level_laser() {
-  map::SensorGeometry g;
+filters::SensorGeometry level_laser() {
+  filters::SensorGeometry g;
   g.mount_x = 0.35;
   g.mount_z = 0.55;
   return g;
 }
 
 // One scan: predict, then 6 wall lines and 2 end bearings near the robot.
-void scan_update(map::FilterBackend& f, const MapLayout& m, const std::vector<int>& ids) {
+void scan_update(filters::FilterBackend& f, const MapLayout& m, const std::vector<int>& ids) {
   f.predict({0.0, 0.0, 0.0}, Eigen::Vector3d(1e-4, 1e-5, 1e-6).asDiagonal());
-  const map::SensorGeometry g = level_laser();
+  const filters::SensorGeometry g = level_laser();
   const Eigen::Matrix2d r = Eigen::Vector2d(1e-4, 1e-5).asDiagonal();
   for (int w = 0; w < 6; ++w) {
     const int a = ids[static_cast<std::size_t>(m.walls[static_cast<std::size_t>(w)].first)];
     const int b = ids[static_cast<std::size_t>(m.walls[static_cast<std::size_t>(w)].second)];
     f.activate({a, b});
-    const auto pred = map::predict_wall(f.pose(), f.point(a), f.point(b), g);
+    const auto pred = filters::predict_wall(f.pose(), f.point(a), f.point(b), g);
     if (!pred.valid) continue;
     f.update({a, b}, Eigen::Vector2d(0.001, -0.0005), pred.jacobian, r);
   }
   for (int e = 0; e < 2; ++e) {
     const int p = ids[static_cast<std::size_t>(m.walls[static_cast<std::size_t>(e)].first)];
-    const auto pred = map::predict_bearing(f.pose(), f.point(p), g);
+    const auto pred = filters::predict_bearing(f.pose(), f.point(p), g);
     Eigen::VectorXd nu(1);
     nu << 0.0005;
     f.update({p}, nu, pred.jacobian, Eigen::MatrixXd::Constant(1, 1, 1e-5));

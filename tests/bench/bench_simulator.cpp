@@ -12,8 +12,8 @@ using namespace wallslam;
 
 namespace {
 
-const sim::World& mock_town() {
-  static const sim::World w = sim::load_world(test::share_dir() / "worlds/mock_town.yaml");
+const world::World& mock_town() {
+  static const world::World w = world::load_world(test::share_dir() / "worlds/mock_town.yaml");
   return w;
 }
 
@@ -25,7 +25,7 @@ void BM_ScanMockTown(benchmark::State& state) {
 BENCHMARK(BM_ScanMockTown)->Unit(benchmark::kMicrosecond);
 
 void BM_SimulatedSecondMockTown(benchmark::State& state) {
-  const sim::World& w = mock_town();
+  const world::World& w = mock_town();
   sim::Route route = sim::load_route(test::share_dir() / "worlds/mock_town_route.yaml", w);
   sim::RouteFollower follower(route, core::RobotModel().base);
   sim::Simulation s(w, core::RobotModel(), {}, 1);

@@ -29,7 +29,7 @@ struct ScanCase {
 // from the descent into the streets on: scans 1,100 to 1,700 of the route.
 const std::vector<ScanCase>& scans() {
   static const std::vector<ScanCase> cases = [] {
-    const sim::World world = sim::load_world(test::share_dir() / "worlds/mock_town.yaml");
+    const world::World world = world::load_world(test::share_dir() / "worlds/mock_town.yaml");
     sim::RouteFollower follower(sim::load_route(test::share_dir() / "worlds/mock_town_route.yaml", world),
                                 core::RobotModel().base);
     sim::Simulation s(world, core::RobotModel(), {}, 1);

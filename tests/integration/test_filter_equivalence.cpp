@@ -14,7 +14,7 @@
 #include "cekf_backend.hpp"
 #include "ekf_backend.hpp"
 #include "test_support.hpp"
-#include "wallslam/map/wall_slam.hpp"
+#include "wall_slam.hpp"
 #include "wallslam/messages.hpp"
 
 using namespace wallslam;
@@ -69,15 +69,15 @@ TEST(FilterEquivalence, CompressedEqualsEkfOnTwoThousandRecordedScans) {
   const Recording rec = read_recording(dir / "run.lcmlog");
   ASSERT_GE(rec.walls.size(), 2000u);
 
-  map::WallSlamOptions options;
-  options.init = map::InitMethod::Full;
+  filters::WallSlamOptions options;
+  options.init = filters::InitMethod::Full;
   filters::CekfOptions small;
   small.visible_map_max_points = 24;  // a deep chain
   small.max_chain_depth = 1000;
-  map::WallSlam ekf(std::make_unique<filters::EkfBackend>(), options);
-  map::WallSlam cekf(std::make_unique<filters::CekfBackend>(small), options);
+  filters::WallSlam ekf(std::make_unique<filters::EkfBackend>(), options);
+  filters::WallSlam cekf(std::make_unique<filters::CekfBackend>(small), options);
   const auto& cekf_backend = static_cast<const filters::CekfBackend&>(cekf.backend());
-  map::DecisionLog decisions;
+  filters::DecisionLog decisions;
   ekf.record_decisions(&decisions);
   cekf.replay_decisions(&decisions);
 
@@ -87,7 +87,7 @@ TEST(FilterEquivalence, CompressedEqualsEkfOnTwoThousandRecordedScans) {
   double worst_pose = 0;
   int deepest = 0, scans = 0;
   for (const auto& m : rec.motions) {
-    for (map::WallSlam* s : {&ekf, &cekf}) {
+    for (filters::WallSlam* s : {&ekf, &cekf}) {
       s->predict(m);
       s->prior_message(m.utime);
     }

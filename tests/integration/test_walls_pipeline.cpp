@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "test_support.hpp"
-#include "wallslam/io/rawlog.hpp"
+#include "wallslam/mrpt/rawlog.hpp"
 
 using namespace wallslam;
 using namespace wallslam::test;
@@ -56,7 +56,7 @@ TEST(WallsPipeline, FindsWallsInTheRealSenaRawlog) {
 TEST(WallsPipeline, BadScansGiveNoWallsAndCountedWarnings) {
   TempDir dir("walls_bad");
   {
-    core::io::RawlogWriter w(dir / "bad.rawlog");
+    mrpt_io::RawlogWriter w(dir / "bad.rawlog");
     int64_t t = 1577836800000000;
     for (int k = 0; k < 40; ++k, t += 200000) {
       core::msgs::odometry_t odo{};

@@ -9,11 +9,11 @@
 #include "cekf_backend.hpp"
 #include "ekf_backend.hpp"
 #include "wallslam/geometry/angles.hpp"
-#include "wallslam/map/measurement_models.hpp"
+#include "measurement_models.hpp"
 #include "wallslam/random.hpp"
 
 using namespace wallslam;
-using namespace wallslam::map;
+using namespace wallslam::filters;
 
 namespace {
 

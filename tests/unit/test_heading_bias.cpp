@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include "wallslam/map/heading_bias_observer.hpp"
+#include "heading_bias_observer.hpp"
 
-namespace wallslam::map {
+namespace wallslam::filters {
 namespace {
 
 // A heading that drifts by the uncorrected bias each scan, pulled back by
@@ -54,4 +54,4 @@ TEST(HeadingBias, OffLeavesTheTurnAlone) {
 }
 
 }  // namespace
-}  // namespace wallslam::map
+}  // namespace wallslam::filters

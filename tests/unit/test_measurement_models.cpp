@@ -7,10 +7,10 @@
 
 #include "wallslam/geometry/angles.hpp"
 #include "wallslam/geometry/tilt.hpp"
-#include "wallslam/map/measurement_models.hpp"
+#include "measurement_models.hpp"
 
 using namespace wallslam;
-using namespace wallslam::map;
+using namespace wallslam::filters;
 
 namespace {
 

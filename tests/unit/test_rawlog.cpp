@@ -5,16 +5,17 @@
 
 #include "test_support.hpp"
 #include "wallslam/error.hpp"
-#include "wallslam/io/rawlog.hpp"
+#include "wallslam/mrpt/rawlog.hpp"
 
 using namespace wallslam::core;
+namespace mrpt_io = wallslam::mrpt_io;
 using wallslam::test::TempDir;
 
 namespace {
 
 std::map<std::string, int> count_kinds(const std::filesystem::path& file) {
-  io::RawlogReader reader(file);
-  io::RawlogObservation o;
+  mrpt_io::RawlogReader reader(file);
+  mrpt_io::RawlogObservation o;
   std::map<std::string, int> counts;
   while (reader.next(o)) {
     std::visit([&](const auto& m) { counts[std::decay_t<decltype(m)>::getTypeName()]++; }, o.data);
@@ -36,8 +37,8 @@ std::string error_of(const std::filesystem::path& file) {
 TEST(Rawlog, ReadsTheRealSenaLogInActionsSensoryFramesFormat) {
   const auto file = wallslam::test::sena_rawlog();
   if (file.empty()) GTEST_SKIP() << "mrpt-common datasets not installed";
-  io::RawlogReader reader(file);
-  io::RawlogObservation o;
+  mrpt_io::RawlogReader reader(file);
+  mrpt_io::RawlogObservation o;
   int scans = 0, odometry = 0;
   int64_t last = 0;
   while (reader.next(o)) {
@@ -50,7 +51,7 @@ TEST(Rawlog, ReadsTheRealSenaLogInActionsSensoryFramesFormat) {
     }
     if (std::holds_alternative<msgs::odometry_t>(o.data)) ++odometry;
   }
-  EXPECT_EQ(reader.format(), io::RawlogFormat::ActionsSensoryFrames);
+  EXPECT_EQ(reader.format(), mrpt_io::RawlogFormat::ActionsSensoryFrames);
   // 225 sensory frames, the first without an action before it.
   EXPECT_EQ(scans, 225);
   EXPECT_EQ(odometry, 224);
@@ -59,7 +60,7 @@ TEST(Rawlog, ReadsTheRealSenaLogInActionsSensoryFramesFormat) {
 TEST(Rawlog, WriteThenReadRoundTrip) {
   TempDir dir("rawlog_roundtrip");
   {
-    io::RawlogWriter w(dir / "x.rawlog");
+    mrpt_io::RawlogWriter w(dir / "x.rawlog");
     msgs::laser_scan_t s{};
     s.utime = 1577836800000000 + 123456;
     s.angle_increment = static_cast<float>(M_PI / 180);
@@ -82,8 +83,8 @@ TEST(Rawlog, WriteThenReadRoundTrip) {
     odo.theta = 0.2;
     w.write(odo);
   }
-  io::RawlogReader r(dir / "x.rawlog");
-  io::RawlogObservation o;
+  mrpt_io::RawlogReader r(dir / "x.rawlog");
+  mrpt_io::RawlogObservation o;
   ASSERT_TRUE(r.next(o));
   const auto& s = std::get<msgs::laser_scan_t>(o.data);
   EXPECT_EQ(o.label, "LASER");
@@ -99,7 +100,7 @@ TEST(Rawlog, WriteThenReadRoundTrip) {
   ASSERT_TRUE(r.next(o));
   EXPECT_NEAR(std::get<msgs::odometry_t>(o.data).x, 1.5, 1e-12);
   EXPECT_FALSE(r.next(o));
-  EXPECT_EQ(r.format(), io::RawlogFormat::ObservationsOnly);
+  EXPECT_EQ(r.format(), mrpt_io::RawlogFormat::ObservationsOnly);
 }
 
 TEST(Rawlog, TruncatedFileNamesRecordAndByte) {

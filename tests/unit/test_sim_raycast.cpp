@@ -14,8 +14,8 @@ using geometry::deg2rad;
 
 namespace {
 
-sim::World flat_world() {
-  sim::World w;
+world::World flat_world() {
+  world::World w;
   w.bounds = {-50, -50, 50, 50};
   return w;
 }
@@ -23,7 +23,7 @@ sim::World flat_world() {
 }  // namespace
 
 TEST(SimRaycast, FlatWallAtKnownRangeAndAngle) {
-  sim::World w = flat_world();
+  world::World w = flat_world();
   w.buildings.push_back({"b", {{10, -20}, {12, -20}, {12, 20}, {10, 20}}, 5.0});
   const sim::Terrain terrain(w);
   const sim::Scene scene(w, terrain);
@@ -45,9 +45,9 @@ TEST(SimRaycast, FlatWallAtKnownRangeAndAngle) {
 
 TEST(SimRaycast, TwentyDegreeSlopeIsHitAtTheExpectedRange) {
   // Ground rising at 20 degrees along +x; a level beam 0.5 m above it.
-  sim::World w = flat_world();
-  sim::TerrainFeature plane;
-  plane.kind = sim::TerrainFeature::Kind::Plane;
+  world::World w = flat_world();
+  world::TerrainFeature plane;
+  plane.kind = world::TerrainFeature::Kind::Plane;
   plane.gradient = {std::tan(deg2rad(20)), 0};
   w.terrain.push_back(plane);
   const sim::Terrain terrain(w);
@@ -59,7 +59,7 @@ TEST(SimRaycast, TwentyDegreeSlopeIsHitAtTheExpectedRange) {
 }
 
 TEST(SimRaycast, BeamPitchedDownTwentyDegreesHitsFlatGround) {
-  const sim::World w = flat_world();
+  const world::World w = flat_world();
   const sim::Terrain terrain(w);
   const sim::Scene scene(w, terrain);
   core::Rng rng(1);
@@ -70,7 +70,7 @@ TEST(SimRaycast, BeamPitchedDownTwentyDegreesHitsFlatGround) {
 }
 
 TEST(SimRaycast, SeeThroughFenceHitFraction) {
-  sim::World w = flat_world();
+  world::World w = flat_world();
   w.fences.push_back({{{5, -10}, {5, 10}}, 2.0, 0.3});
   const sim::Terrain terrain(w);
   const sim::Scene scene(w, terrain);
@@ -85,8 +85,8 @@ TEST(SimRaycast, SeeThroughFenceHitFraction) {
 }
 
 TEST(SimRaycast, MoverIsHitWhereItIsAtThatTime) {
-  sim::World w = flat_world();
-  sim::Mover bus;
+  world::World w = flat_world();
+  world::Mover bus;
   bus.length = 10;
   bus.width = 2;
   bus.height = 3;
@@ -101,12 +101,12 @@ TEST(SimRaycast, MoverIsHitWhereItIsAtThatTime) {
 
 TEST(SimRaycast, ManyObstaclesAgreeWithBruteForce) {
   // The grid walk must return the nearest of all obstacles.
-  sim::World w = flat_world();
+  world::World w = flat_world();
   core::Rng place(3);
   for (int i = 0; i < 60; ++i) {
     const geometry::Vec2 c(place.uniform(-40, 40), place.uniform(-40, 40));
     if (c.norm() < 3) continue;
-    sim::Box b;
+    world::Box b;
     b.center = c;
     b.yaw = place.uniform(0, 3);
     b.length = place.uniform(0.5, 6);
@@ -129,9 +129,9 @@ TEST(SimRaycast, ManyObstaclesAgreeWithBruteForce) {
 }
 
 TEST(SimTerrain, BaseAttitudeMatchesTheTerrainNormal) {
-  sim::World w = flat_world();
-  sim::TerrainFeature plane;
-  plane.kind = sim::TerrainFeature::Kind::Plane;
+  world::World w = flat_world();
+  world::TerrainFeature plane;
+  plane.kind = world::TerrainFeature::Kind::Plane;
   plane.gradient = {0.25, -0.15};
   w.terrain.push_back(plane);
   const sim::Terrain terrain(w);
@@ -150,16 +150,16 @@ TEST(SimTerrain, BaseAttitudeMatchesTheTerrainNormal) {
 }
 
 TEST(SimTerrain, AnalyticFeaturesShapeTheGround) {
-  sim::World w = flat_world();
-  sim::TerrainFeature ramp;
-  ramp.kind = sim::TerrainFeature::Kind::Ramp;
+  world::World w = flat_world();
+  world::TerrainFeature ramp;
+  ramp.kind = world::TerrainFeature::Kind::Ramp;
   ramp.from = {0, 0};
   ramp.to = {10, 0};
   ramp.rise = 5;
   ramp.edge = 1;
   w.terrain.push_back(ramp);
-  sim::TerrainFeature hole;
-  hole.kind = sim::TerrainFeature::Kind::Hill;
+  world::TerrainFeature hole;
+  hole.kind = world::TerrainFeature::Kind::Hill;
   hole.center = {-20, -20};
   hole.radius = 1;
   hole.height = -0.5;
@@ -176,10 +176,10 @@ TEST(SimRaycast, ARayAlongACoarseCellBorderStillReachesTheGround) {
   // The terrain skips coarse cells (15 samples of 0.25 m) the ray passes
   // above; x = 0 is one of their borders. A ray leaving it at 1e-10 rad
   // once sat on the border, advancing by nothing.
-  sim::World w = flat_world();
+  world::World w = flat_world();
   w.terrain_resolution = 0.25;
-  sim::TerrainFeature plane;
-  plane.kind = sim::TerrainFeature::Kind::Plane;
+  world::TerrainFeature plane;
+  plane.kind = world::TerrainFeature::Kind::Plane;
   plane.gradient = {0, std::tan(deg2rad(5))};
   w.terrain.push_back(plane);
   const sim::Terrain terrain(w);

@@ -32,7 +32,7 @@ struct Recorded {
   }
 };
 
-sim::World yard() { return sim::load_world(test::share_dir() / "worlds/test_yard.yaml"); }
+world::World yard() { return world::load_world(test::share_dir() / "worlds/test_yard.yaml"); }
 
 void run_for(sim::Simulation& s, double seconds, Recorded& r, double v = 0.5, double w = 0.0) {
   auto sink = r.sink();
@@ -43,7 +43,7 @@ void run_for(sim::Simulation& s, double seconds, Recorded& r, double v = 0.5, do
 }  // namespace
 
 TEST(SimSensors, RatesAndLatency) {
-  const sim::World w = yard();
+  const world::World w = yard();
   sim::Simulation s(w, core::RobotModel(), {}, 1);
   Recorded r;
   run_for(s, 10.0, r);
@@ -66,7 +66,7 @@ TEST(SimSensors, RatesAndLatency) {
 }
 
 TEST(SimSensors, SameSeedSameStreamOtherSeedOther) {
-  const sim::World w = yard();
+  const world::World w = yard();
   Recorded a, b, c;
   sim::Simulation sa(w, core::RobotModel(), {}, 5), sb(w, core::RobotModel(), {}, 5), sc(w, core::RobotModel(), {}, 6);
   run_for(sa, 5, a, 0.6, 0.2);
@@ -80,7 +80,7 @@ TEST(SimSensors, SameSeedSameStreamOtherSeedOther) {
 
 TEST(SimSensors, TurningOdometryOverReportsTheTurn) {
   // Turning in place at 0.8 rad/s: the encoders claim more than the base did.
-  const sim::World w = yard();
+  const world::World w = yard();
   sim::Simulation s(w, core::RobotModel(), {}, 2);
   Recorded r;
   run_for(s, 3.0, r, 0.0, 0.8);  // 2.4 rad: no wrap-around
@@ -94,7 +94,7 @@ TEST(SimSensors, TurningOdometryOverReportsTheTurn) {
 }
 
 TEST(SimSensors, ImuOutageNanBeamsAndDroppedScans) {
-  const sim::World w = yard();
+  const world::World w = yard();
   sim::SimulationOptions o;
   o.faults.imu_outages = {{2.0, 4.0}};
   o.faults.laser_nan = 0.05;
@@ -119,7 +119,7 @@ TEST(SimSensors, ImuOutageNanBeamsAndDroppedScans) {
 }
 
 TEST(SimSensors, BackwardTimestampsWhenAsked) {
-  const sim::World w = yard();
+  const world::World w = yard();
   sim::SimulationOptions o;
   o.faults.stamp_backwards = 0.05;
   sim::Simulation s(w, core::RobotModel(), o, 4);
@@ -129,7 +129,7 @@ TEST(SimSensors, BackwardTimestampsWhenAsked) {
 }
 
 TEST(SimSensors, DrivingIntoAWallIsACollision) {
-  sim::World w;
+  world::World w;
   w.bounds = {-20, -20, 20, 20};
   w.buildings.push_back({"wall", {{4, -10}, {5, -10}, {5, 10}, {4, 10}}, 3.0});
   sim::Simulation s(w, core::RobotModel(), {}, 1);
@@ -143,7 +143,7 @@ TEST(SimSensors, DrivingIntoAWallIsACollision) {
 }
 
 TEST(SimRoute, FollowerDrivesTheYardLoop) {
-  const sim::World w = yard();
+  const world::World w = yard();
   sim::Route route = sim::load_route(test::share_dir() / "worlds/test_yard_route.yaml", w);
   sim::RouteFollower follower(route, core::RobotModel().base);
   sim::Simulation s(w, core::RobotModel(), {}, 1);
@@ -161,7 +161,7 @@ TEST(SimRoute, FollowerDrivesTheYardLoop) {
 }
 
 TEST(SimRoute, BadRoutes) {
-  const sim::World w = yard();
+  const world::World w = yard();
   test::TempDir dir("sim_route");
   test::write_file(dir / "r.yaml", "waypoints: [[0, 0], [100, 0]]\n");
   try {

@@ -14,7 +14,7 @@ std::string load_error(const std::string& text) {
   TempDir dir("sim_world");
   write_file(dir / "w.yaml", text);
   try {
-    sim::load_world(dir / "w.yaml");
+    world::load_world(dir / "w.yaml");
   } catch (const core::InputError& e) {
     const std::string msg = e.what();
     return msg.substr(msg.find("w.yaml"));
@@ -28,22 +28,22 @@ const char* kHead = "name: w\nbounds: [-20, -20, 20, 20]\nstart: { x: 0, y: 0 }\
 
 TEST(SimWorld, ShippedWorldsLoad) {
   for (const char* name : {"test_yard", "mock_town", "lab_building"}) {
-    const sim::World w = sim::load_world(test::share_dir() / "worlds" / (std::string(name) + ".yaml"));
+    const world::World w = world::load_world(test::share_dir() / "worlds" / (std::string(name) + ".yaml"));
     EXPECT_EQ(w.name, name);
     EXPECT_FALSE(w.buildings.empty());
   }
-  const sim::World town = sim::load_world(test::share_dir() / "worlds/mock_town.yaml");
+  const world::World town = world::load_world(test::share_dir() / "worlds/mock_town.yaml");
   EXPECT_EQ(town.buildings.size(), 18u);
   EXPECT_NEAR(town.bounds.xmax - town.bounds.xmin, 200, 1e-9);
   EXPECT_FALSE(town.movers.empty());
-  const sim::World lab = sim::load_world(test::share_dir() / "worlds/lab_building.yaml");
+  const world::World lab = world::load_world(test::share_dir() / "worlds/lab_building.yaml");
   EXPECT_FALSE(lab.fences.empty());
   EXPECT_FALSE(lab.no_go.empty());
   EXPECT_FALSE(lab.plants.empty());
 }
 
 TEST(SimWorld, SurveyWallsAreTheBuildingOutlines) {
-  const sim::World w = sim::load_world(test::share_dir() / "worlds/test_yard.yaml");
+  const world::World w = world::load_world(test::share_dir() / "worlds/test_yard.yaml");
   EXPECT_EQ(w.survey_walls().size(), 4u + 6u);  // a box and an L
 }
 
@@ -73,7 +73,7 @@ TEST(SimWorld, UnknownKeysAndBadValues) {
 }
 
 TEST(SimWorld, MoverFollowsItsTimedPath) {
-  sim::Mover m;
+  world::Mover m;
   m.path = {{0, {0, 0, 0}}, {10, {10, 0, 0}}, {20, {10, 10, 1.0}}};
   EXPECT_NEAR(m.box_at(-5).center.x(), 0, 1e-12);
   EXPECT_NEAR(m.box_at(5).center.x(), 5, 1e-12);

@@ -21,13 +21,13 @@ using features::Vec2;
 
 namespace {
 
-sim::World empty_world() {
-  sim::World w;
+world::World empty_world() {
+  world::World w;
   w.bounds = {-60, -60, 60, 60};
   return w;
 }
 
-sim::Building box(const std::string& name, double x0, double y0, double x1, double y1) {
+world::Building box(const std::string& name, double x0, double y0, double x1, double y1) {
   return {name, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, 5.0};
 }
 
@@ -40,7 +40,7 @@ struct Drive {
   int scans = 0;
 };
 
-Drive drive(const sim::World& world, int scans, double speed = 0.5, double yaw_rate = 0.0) {
+Drive drive(const world::World& world, int scans, double speed = 0.5, double yaw_rate = 0.0) {
   sim::Simulation s(world, core::RobotModel(), {}, 3);
   features::WallExtractor extractor;
   geometry::Pose2 last = s.pose();
@@ -126,7 +126,7 @@ TEST(LineFit, TiltMappingAgreesWithFittingInTheTiltedPlane) {
 }
 
 TEST(WallExtractor, FindsEveryWallOfARoomOneNewWallPerScan) {
-  sim::World w = empty_world();
+  world::World w = empty_world();
   // Four walls around the robot (as four long thin buildings).
   w.buildings = {box("n", -8, 6, 12, 6.5), box("s", -8, -6.5, 12, -6), box("e", 12, -6, 12.5, 6), box("w", -8.5, -6, -8, 6)};
   const Drive first = drive(w, 1);
@@ -147,7 +147,7 @@ TEST(WallExtractor, FindsEveryWallOfARoomOneNewWallPerScan) {
 }
 
 TEST(WallEndpoints, CornerOfABuildingIsSharedByBothWalls) {
-  sim::World w = empty_world();
+  world::World w = empty_world();
   w.start = {0, 0, geometry::deg2rad(30)};
   w.buildings = {box("b", 8, 4, 18, 12)};  // its south-west corner (8, 4) faces the robot
   const Drive d = drive(w, 10, 0.3);
@@ -165,7 +165,7 @@ TEST(WallEndpoints, CornerOfABuildingIsSharedByBothWalls) {
 }
 
 TEST(WallEndpoints, CollinearWallsWithAGapStayTwoWallsWithFreeEnds) {
-  sim::World w = empty_world();
+  world::World w = empty_world();
   w.start = {0, 0, geometry::deg2rad(90)};
   // Two walls on x = 6 with a 2 m gap between y = 5 and y = 7 ahead of the
   // robot; through the gap, far away, another wall.
@@ -187,7 +187,7 @@ TEST(WallEndpoints, CollinearWallsWithAGapStayTwoWallsWithFreeEnds) {
 }
 
 TEST(WallExtractor, SeeThroughFenceIsNeverOfferedTheWallBehindIs) {
-  sim::World w = empty_world();
+  world::World w = empty_world();
   // A see-through fence ahead, and a wall behind it reaching well beyond it.
   w.fences.push_back({{{5, -3}, {5, 3}}, 2.0, 0.5});
   w.buildings = {box("behind", 9, -15, 9.5, 15)};
@@ -217,10 +217,10 @@ TEST(WallExtractor, SeeThroughFenceIsNeverOfferedTheWallBehindIs) {
 TEST(WallExtractor, GroundSeenOnATwentyDegreeDownslopeIsNotAWall) {
   // The robot drives down a 20-degree ramp towards flat ground: its tilted
   // scan plane meets the flat ground ahead in a line that moves with it.
-  sim::World w = empty_world();
+  world::World w = empty_world();
   w.start = {-8, 0, 0};
-  sim::TerrainFeature ramp;
-  ramp.kind = sim::TerrainFeature::Kind::Ramp;
+  world::TerrainFeature ramp;
+  ramp.kind = world::TerrainFeature::Kind::Ramp;
   ramp.from = {-12, 0};
   ramp.to = {0, 0};
   ramp.rise = -12 * std::tan(geometry::deg2rad(20));

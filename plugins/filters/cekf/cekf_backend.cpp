@@ -25,7 +25,7 @@ void CekfBackend::reset(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov)
 
 void CekfBackend::predict(const Eigen::Vector3d& delta, const Eigen::Matrix3d& delta_cov) {
   Level& a = visible();
-  const map::PoseStep s = map::compose_pose(a.x.head<3>(), delta, delta_cov);
+  const filters::PoseStep s = filters::compose_pose(a.x.head<3>(), delta, delta_cov);
   a.x.head<3>() = s.pose;
   const Index n = a.size();
   const MatrixXd cross = s.j_pose * a.p.topRightCorner(3, n - 3);
@@ -37,7 +37,7 @@ void CekfBackend::predict(const Eigen::Vector3d& delta, const Eigen::Matrix3d& d
   ++steps_;
 }
 
-map::Vec2 CekfBackend::point(int id) const {
+filters::Vec2 CekfBackend::point(int id) const {
   const Level& l = levels_.at(top_.at(id));
   return l.x.segment<2>(l.at.at(id));
 }
@@ -129,7 +129,7 @@ void CekfBackend::bring_into(std::size_t k, int id) {
   const MatrixXd r0 = initial_rows(father, id, level);  // P_{i,A0}
   const MatrixXe r0e = r0.cast<long double>();
   const Index fi = father.at.at(id);
-  const map::Vec2 x = father.x.segment<2>(fi) + (r0e * level.info.theta()).cast<double>();
+  const filters::Vec2 x = father.x.segment<2>(fi) + (r0e * level.info.theta()).cast<double>();
   const MatrixXd p_col = level.phi * r0.transpose();
   const MatrixXe r0_psi = r0e * level.info.psi();
   const Eigen::Matrix2d p_ii =
@@ -202,14 +202,14 @@ bool CekfBackend::update(const std::vector<int>& ids, const VectorXd& innovation
   a.x.noalias() += w * innovation;
   a.x(2) = geometry::wrap_angle(a.x(2));
   a.p.noalias() -= w * pht.transpose();
-  map::symmetrize(a.p);
-  if (const auto bad = map::negative_variance(a.p, idx))
+  filters::symmetrize(a.p);
+  if (const auto bad = filters::negative_variance(a.p, idx))
     report("step " + std::to_string(steps_) + ": covariance lost positive definiteness (visible state " + std::to_string(*bad) + ")");
   return true;
 }
 
-std::vector<int> CekfBackend::add_points(const std::vector<map::Vec2>& means, const MatrixXd& g_pose, const MatrixXd& c,
-                                         map::InitMethod method, double large_variance) {
+std::vector<int> CekfBackend::add_points(const std::vector<filters::Vec2>& means, const MatrixXd& g_pose, const MatrixXd& c,
+                                         filters::InitMethod method, double large_variance) {
   maybe_freeze();
   Level& a = visible();
   const Index n = a.size(), k = static_cast<Index>(2 * means.size());
@@ -217,16 +217,16 @@ std::vector<int> CekfBackend::add_points(const std::vector<map::Vec2>& means, co
   MatrixXd block(k, k);
   MatrixXd phi_rows = MatrixXd::Zero(k, n);
   switch (method) {
-    case map::InitMethod::Full:
+    case filters::InitMethod::Full:
       cross = g_pose * a.p.topRows(3);
       if (a.tracks) phi_rows = g_pose * a.phi.topRows(3);  // so that P_new,B = G P_pose,B
       block = g_pose * a.p.topLeftCorner<3, 3>() * g_pose.transpose() + c;
       break;
-    case map::InitMethod::Paper:
+    case filters::InitMethod::Paper:
       cross.leftCols<3>() = g_pose * a.p.topLeftCorner<3, 3>();
       block = g_pose * a.p.topLeftCorner<3, 3>() * g_pose.transpose() + c;
       break;
-    case map::InitMethod::LargeVariance:
+    case filters::InitMethod::LargeVariance:
       block = large_variance * MatrixXd::Identity(k, k);
       break;
   }
@@ -256,7 +256,7 @@ void CekfBackend::extend_point(int id, int anchor, double s) {
   l.p.middleRows<2>(i) = rows;
   const MatrixXd cols = (1 - s) * l.p.middleCols<2>(a) + s * l.p.middleCols<2>(i);
   l.p.middleCols<2>(i) = cols;
-  map::symmetrize(l.p);
+  filters::symmetrize(l.p);
   if (l.tracks) {
     const MatrixXd phi_rows = (1 - s) * l.phi.middleRows<2>(a) + s * l.phi.middleRows<2>(i);
     l.phi.middleRows<2>(i) = phi_rows;
@@ -303,7 +303,7 @@ CekfBackend::Level CekfBackend::collapse() const {
     next.x << l.x, x_b;
     next.p.resize(na + nb, na + nb);
     next.p << l.p, p_ab, p_ab.transpose(), p_bb;
-    map::symmetrize(next.p);
+    filters::symmetrize(next.p);
     f = std::move(next);
   }
   return f;

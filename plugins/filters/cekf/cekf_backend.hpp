@@ -21,7 +21,7 @@
 #include <unordered_set>
 
 #include "information_sum.hpp"
-#include "wallslam/map/filter_backend.hpp"
+#include "filter_backend.hpp"
 
 namespace wallslam::filters {
 
@@ -30,7 +30,7 @@ struct CekfOptions {
   int max_chain_depth = 12;         // local maps below the visible map before a global update
 };
 
-class CekfBackend : public map::FilterBackend {
+class CekfBackend : public filters::FilterBackend {
  public:
   explicit CekfBackend(CekfOptions options = {}) : options_(options) {}
 
@@ -38,7 +38,7 @@ class CekfBackend : public map::FilterBackend {
   void predict(const Eigen::Vector3d& delta, const Eigen::Matrix3d& delta_cov) override;
   Eigen::Vector3d pose() const override { return visible().x.head<3>(); }
   Eigen::Matrix3d pose_cov() const override { return visible().p.topLeftCorner<3, 3>(); }
-  map::Vec2 point(int id) const override;
+  filters::Vec2 point(int id) const override;
   Eigen::Matrix2d point_cov(int id) const override;
   bool has_point(int id) const override { return top_.count(id) > 0; }
   bool is_current(int id) const override;
@@ -48,8 +48,8 @@ class CekfBackend : public map::FilterBackend {
                                  const Eigen::MatrixXd& r) const override;
   bool update(const std::vector<int>& ids, const Eigen::VectorXd& innovation, const Eigen::MatrixXd& h,
               const Eigen::MatrixXd& r) override;
-  std::vector<int> add_points(const std::vector<map::Vec2>& means, const Eigen::MatrixXd& g_pose,
-                              const Eigen::MatrixXd& c, map::InitMethod method, double large_variance) override;
+  std::vector<int> add_points(const std::vector<filters::Vec2>& means, const Eigen::MatrixXd& g_pose,
+                              const Eigen::MatrixXd& c, filters::InitMethod method, double large_variance) override;
   void extend_point(int id, int anchor, double s) override;
   void global_update() override;
   int chain_depth() const override { return static_cast<int>(levels_.size()) - 1; }

@@ -2,18 +2,18 @@
 // README.md).
 
 #include "cekf_backend.hpp"
-#include "wallslam/map/slam_node.hpp"
+#include "slam_node.hpp"
 #include "wallslam/registry.hpp"
 
 namespace wallslam::filters {
 
-class CekfNode : public map::SlamNode {
+class CekfNode : public filters::SlamNode {
  public:
   static core::PluginSpec spec() {
     core::PluginSpec s("cekf", core::PluginKind::Filter,
                        "Wall and landmark SLAM with the compressed EKF: a visible map updated at constant cost, "
                        "older maps as a chain of local maps, single-feature move-up, global updates on demand");
-    map::add_slam_node_interface(s);
+    filters::add_slam_node_interface(s);
     s.param("visible_map_max_walls", 40, "walls", "Begin a new visible map when it holds this many walls' points")
         .min(1);
     s.param("max_chain_depth", 12, "maps", "Local maps below the visible map before a global update").min(1);
@@ -26,7 +26,7 @@ class CekfNode : public map::SlamNode {
   }
 
  private:
-  static std::unique_ptr<map::FilterBackend> make_backend(const core::Params& p) {
+  static std::unique_ptr<filters::FilterBackend> make_backend(const core::Params& p) {
     CekfOptions o;
     // Two points per wall, the shared corners notwithstanding.
     o.visible_map_max_points = 2 * static_cast<int>(p.get_int("visible_map_max_walls"));

@@ -16,7 +16,7 @@ void EkfBackend::reset(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov) 
 }
 
 void EkfBackend::predict(const Eigen::Vector3d& delta, const Eigen::Matrix3d& delta_cov) {
-  const map::PoseStep s = map::compose_pose(x_.head<3>(), delta, delta_cov);
+  const filters::PoseStep s = filters::compose_pose(x_.head<3>(), delta, delta_cov);
   x_.head<3>() = s.pose;
   const Eigen::Index n = x_.size();
   // Pose rows and columns only: the map does not move.
@@ -27,7 +27,7 @@ void EkfBackend::predict(const Eigen::Vector3d& delta, const Eigen::Matrix3d& de
   ++steps_;
 }
 
-map::Vec2 EkfBackend::point(int id) const { return x_.segment<2>(index_.at(id)); }
+filters::Vec2 EkfBackend::point(int id) const { return x_.segment<2>(index_.at(id)); }
 
 Eigen::Matrix2d EkfBackend::point_cov(int id) const {
   const Eigen::Index i = index_.at(id);
@@ -65,14 +65,14 @@ bool EkfBackend::update(const std::vector<int>& ids, const Eigen::VectorXd& inno
   x_ += w * innovation;
   x_(2) = geometry::wrap_angle(x_(2));
   p_.noalias() -= w * pht.transpose();
-  map::symmetrize(p_);
-  if (const auto bad = map::negative_variance(p_, idx))
+  filters::symmetrize(p_);
+  if (const auto bad = filters::negative_variance(p_, idx))
     report("step " + std::to_string(steps_) + ": covariance lost positive definiteness (state " + std::to_string(*bad) + ")");
   return true;
 }
 
-std::vector<int> EkfBackend::add_points(const std::vector<map::Vec2>& means, const Eigen::MatrixXd& g_pose,
-                                        const Eigen::MatrixXd& c, map::InitMethod method, double large_variance) {
+std::vector<int> EkfBackend::add_points(const std::vector<filters::Vec2>& means, const Eigen::MatrixXd& g_pose,
+                                        const Eigen::MatrixXd& c, filters::InitMethod method, double large_variance) {
   const Eigen::Index n = x_.size(), k = static_cast<Eigen::Index>(2 * means.size());
   x_.conservativeResize(n + k);
   p_.conservativeResize(n + k, n + k);
@@ -88,21 +88,21 @@ std::vector<int> EkfBackend::add_points(const std::vector<map::Vec2>& means, con
     ids.push_back(id);
   }
   switch (method) {
-    case map::InitMethod::Full: {
+    case filters::InitMethod::Full: {
       const Eigen::MatrixXd cross = g_pose * p_.topLeftCorner(3, n);  // k x n: through the pose
       p_.bottomLeftCorner(k, n) = cross;
       p_.topRightCorner(n, k) = cross.transpose();
       p_.bottomRightCorner(k, k) = g_pose * p_.topLeftCorner<3, 3>() * g_pose.transpose() + c;
       break;
     }
-    case map::InitMethod::Paper: {
+    case filters::InitMethod::Paper: {
       const Eigen::MatrixXd cross = g_pose * p_.topLeftCorner<3, 3>();  // k x 3: the pose only
       p_.bottomLeftCorner(k, 3) = cross;
       p_.topRightCorner(3, k) = cross.transpose();
       p_.bottomRightCorner(k, k) = g_pose * p_.topLeftCorner<3, 3>() * g_pose.transpose() + c;
       break;
     }
-    case map::InitMethod::LargeVariance:
+    case filters::InitMethod::LargeVariance:
       p_.bottomRightCorner(k, k) = large_variance * Eigen::MatrixXd::Identity(k, k);
       break;
   }
@@ -117,7 +117,7 @@ void EkfBackend::extend_point(int id, int anchor, double s) {
   p_.middleRows<2>(i) = rows;
   const Eigen::MatrixXd cols = (1 - s) * p_.middleCols<2>(a) + s * p_.middleCols<2>(i);
   p_.middleCols<2>(i) = cols;
-  map::symmetrize(p_);
+  filters::symmetrize(p_);
 }
 
 void EkfBackend::full_state(Eigen::VectorXd& x, Eigen::MatrixXd& p, std::vector<int>& ids) const {

@@ -4,17 +4,17 @@
 
 #include <unordered_map>
 
-#include "wallslam/map/filter_backend.hpp"
+#include "filter_backend.hpp"
 
 namespace wallslam::filters {
 
-class EkfBackend : public map::FilterBackend {
+class EkfBackend : public filters::FilterBackend {
  public:
   void reset(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov) override;
   void predict(const Eigen::Vector3d& delta, const Eigen::Matrix3d& delta_cov) override;
   Eigen::Vector3d pose() const override { return x_.head<3>(); }
   Eigen::Matrix3d pose_cov() const override { return p_.topLeftCorner<3, 3>(); }
-  map::Vec2 point(int id) const override;
+  filters::Vec2 point(int id) const override;
   Eigen::Matrix2d point_cov(int id) const override;
   bool has_point(int id) const override { return index_.count(id) > 0; }
   bool is_current(int id) const override { return has_point(id); }
@@ -24,8 +24,8 @@ class EkfBackend : public map::FilterBackend {
                                  const Eigen::MatrixXd& r) const override;
   bool update(const std::vector<int>& ids, const Eigen::VectorXd& innovation, const Eigen::MatrixXd& h,
               const Eigen::MatrixXd& r) override;
-  std::vector<int> add_points(const std::vector<map::Vec2>& means, const Eigen::MatrixXd& g_pose,
-                              const Eigen::MatrixXd& c, map::InitMethod method, double large_variance) override;
+  std::vector<int> add_points(const std::vector<filters::Vec2>& means, const Eigen::MatrixXd& g_pose,
+                              const Eigen::MatrixXd& c, filters::InitMethod method, double large_variance) override;
   void extend_point(int id, int anchor, double s) override;
   void global_update() override {}
   std::size_t state_size() const override { return static_cast<std::size_t>(x_.size()); }

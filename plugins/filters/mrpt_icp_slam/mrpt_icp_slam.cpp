@@ -14,9 +14,9 @@
 
 #include "wallslam/error.hpp"
 #include "wallslam/geometry/pose2.hpp"
-#include "wallslam/ground_truth_anchor.hpp"
+#include "ground_truth_anchor.hpp"
 #include "wallslam/io/atomic_file.hpp"
-#include "wallslam/io/mrpt_convert.hpp"
+#include "wallslam/mrpt/convert.hpp"
 #include "wallslam/registry.hpp"
 
 namespace wallslam::filters {
@@ -128,12 +128,12 @@ class MrptIcpSlam : public Node {
   // it would register them from where the robot is at delivery.
   void on_scan(const msgs::laser_scan_t& m) {
     while (!odometry_.empty() && odometry_.front().utime <= m.utime) {
-      builder_.processObservation(io::to_mrpt(odometry_.front()));
+      builder_.processObservation(mrpt_io::to_mrpt(odometry_.front()));
       odometry_.pop_front();
     }
     if (anchor_.wanted() && !anchor_.pose() && scans_ == 0)
       ctx_.metrics().fault("no_anchor", "no ground truth before the first scan; frame at the origin");
-    builder_.processObservation(io::to_mrpt(m));
+    builder_.processObservation(mrpt_io::to_mrpt(m));
     ++scans_;
     publish_pose(m.utime);
   }

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "wallslam/io/canvas.hpp"
+#include "wallslam/canvas/canvas.hpp"
 
 namespace wallslam::sinks {
 
@@ -45,7 +45,7 @@ std::array<double, 4> extent_of(const ExploreScene& s) {
 
 void write_explore_png(const ExploreScene& s, const std::string& file) {
   const auto e = extent_of(s);
-  core::io::Canvas canvas(e[0], e[1], e[2], e[3], s.px_per_m, 60);
+  canvas::Canvas canvas(e[0], e[1], e[2], e[3], s.px_per_m, 60);
   if (has_region(s)) {
     const std::vector<Eigen::Vector2d> box{
         {s.region[0], s.region[1]}, {s.region[2], s.region[1]}, {s.region[2], s.region[3]}, {s.region[0], s.region[3]}};

@@ -90,7 +90,7 @@ class ExploreReport : public Node {
     for (const auto& d : state_->points) scene.decisions.push_back({{d.x, d.y}, d.choices_total, d.choices_open});
     const std::string world = ctx_.params().get_string("world");
     if (!world.empty())
-      for (const auto& w : sim::load_world(world).survey_walls())
+      for (const auto& w : world::load_world(world).survey_walls())
         if (auto c = clip(w, scene.region)) scene.survey.push_back(*c);
 
     nlohmann::ordered_json j = measure(scene, !world.empty());

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "wallslam/io/canvas.hpp"
+#include "wallslam/canvas/canvas.hpp"
 
 namespace wallslam::sinks {
 
@@ -57,7 +57,7 @@ const cv::Scalar kSurvey{170, 170, 170}, kTruth{0, 0, 0}, kPath{40, 40, 220}, kW
 
 void write_map_png(const MapScene& s, const std::string& file) {
   const Extent e = extent_of(s);
-  core::io::Canvas canvas(e.xmin, e.ymin, e.xmax, e.ymax, s.px_per_m, 60);
+  canvas::Canvas canvas(e.xmin, e.ymin, e.xmax, e.ymax, s.px_per_m, 60);
   for (const auto& p : s.scan_points) {
     const cv::Point q = canvas.px(p);
     if (q.x >= 0 && q.y >= 0 && q.x < canvas.image().cols && q.y < canvas.image().rows)

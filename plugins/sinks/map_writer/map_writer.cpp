@@ -79,7 +79,7 @@ class MapWriter : public Node {
     }
     scene.truth = geometry::positions(truth_);
     if (!p.get_string("world").empty()) {
-      const sim::World world = sim::load_world(p.get_string("world"));
+      const world::World world = world::load_world(p.get_string("world"));
       for (const auto& w : world.survey_walls()) scene.survey.push_back({w.a, w.b});
       if (!truth_.empty()) write_evaluation(as_written, world);
     }
@@ -107,8 +107,8 @@ class MapWriter : public Node {
   }
 
   // The map (in its own frame) against the survey, seen from the true path.
-  void write_evaluation(const map::MapFile& map, const sim::World& world) const {
-    const auto report = eval::survey_report(map, sim::survey_scene(world, eval::tum_poses(truth_)),
+  void write_evaluation(const map::MapFile& map, const world::World& world) const {
+    const auto report = eval::survey_report(map, world::survey_scene(world, eval::tum_poses(truth_)),
                                             eval::trajectory_alignment(path_, truth_));
     write_text(ctx_.params().get_string("eval_file"), report.dump(2) + "\n");
   }

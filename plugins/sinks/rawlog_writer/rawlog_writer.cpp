@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "wallslam/io/atomic_file.hpp"
-#include "wallslam/io/rawlog.hpp"
+#include "wallslam/mrpt/rawlog.hpp"
 #include "wallslam/registry.hpp"
 
 namespace wallslam::sinks {
@@ -34,7 +34,7 @@ class RawlogWriterNode : public Node {
     std::filesystem::path file = p.get_string("file");
     if (file.is_relative()) file = ctx.output_dir() / file;
     output_ = std::make_unique<io::AtomicOutput>(file);
-    writer_ = std::make_unique<io::RawlogWriter>(output_->temp_path());
+    writer_ = std::make_unique<mrpt_io::RawlogWriter>(output_->temp_path());
     wire<msgs::laser_scan_t>("scan", p.get_string("scan_label"));
     wire<msgs::odometry_t>("odometry", p.get_string("odometry_label"));
     wire<msgs::imu_t>("imu", p.get_string("imu_label"));
@@ -56,7 +56,7 @@ class RawlogWriterNode : public Node {
 
   NodeContext& ctx_;
   std::unique_ptr<io::AtomicOutput> output_;
-  std::unique_ptr<io::RawlogWriter> writer_;
+  std::unique_ptr<mrpt_io::RawlogWriter> writer_;
 };
 
 }  // namespace wallslam::sinks

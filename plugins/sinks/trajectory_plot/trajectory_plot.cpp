@@ -6,7 +6,7 @@
 
 #include "wallslam/geometry/stamped_pose2.hpp"
 #include "wallslam/io/atomic_file.hpp"
-#include "wallslam/io/canvas.hpp"
+#include "wallslam/canvas/canvas.hpp"
 #include "wallslam/registry.hpp"
 #include "world.hpp"
 
@@ -46,8 +46,8 @@ class TrajectoryPlot : public Node {
 
   void finish() override {
     const Params& p = ctx_.params();
-    std::unique_ptr<sim::World> world;
-    if (!p.get_string("world").empty()) world = std::make_unique<sim::World>(sim::load_world(p.get_string("world")));
+    std::unique_ptr<world::World> world;
+    if (!p.get_string("world").empty()) world = std::make_unique<world::World>(world::load_world(p.get_string("world")));
     if (p.get_string("align") == "first")
       for (auto& path : paths_) align_first(path);
     double xmin = 1e300, ymin = 1e300, xmax = -1e300, ymax = -1e300;
@@ -65,7 +65,7 @@ class TrajectoryPlot : public Node {
       grow(world->bounds.xmax, world->bounds.ymax);
     }
     if (xmin > xmax) return;  // nothing to draw
-    io::Canvas canvas(xmin - 5, ymin - 5, xmax + 5, ymax + 5, p.get_double("px_per_m"), 60);
+    canvas::Canvas canvas(xmin - 5, ymin - 5, xmax + 5, ymax + 5, p.get_double("px_per_m"), 60);
     if (world)
       for (const auto& b : world->buildings) canvas.polyline(b.footprint, {150, 150, 150}, 2, true);
     draw(canvas, truth_, {0, 0, 0}, 2);
@@ -95,7 +95,7 @@ class TrajectoryPlot : public Node {
     for (auto& s : path) s.pose = t.compose(s.pose);
   }
 
-  static void draw(io::Canvas& canvas, const std::vector<Stamped>& path, cv::Scalar color, int thickness) {
+  static void draw(canvas::Canvas& canvas, const std::vector<Stamped>& path, cv::Scalar color, int thickness) {
     const std::vector<Eigen::Vector2d> pts = geometry::positions(path);
     if (pts.size() > 1) canvas.polyline(pts, color, thickness);
   }

@@ -5,7 +5,7 @@
 #include <deque>
 
 #include "wallslam/io/atomic_file.hpp"
-#include "wallslam/io/canvas.hpp"
+#include "wallslam/canvas/canvas.hpp"
 #include "wallslam/registry.hpp"
 
 namespace wallslam::sinks {
@@ -70,7 +70,7 @@ class WallSnapshots : public Node {
     const double r = p.get_double("range");
     const int px = static_cast<int>(p.get_int("panel_px"));
     // Laser frame, x (forward) up the panel: draw (v, u) as (x, y) flipped.
-    io::Canvas c(-r, -r / 4, r, r * 7 / 4, (px - 20) / (2 * r), 10);
+    canvas::Canvas c(-r, -r / 4, r, r * 7 / 4, (px - 20) / (2 * r), 10);
     auto at = [](double u, double v) { return Eigen::Vector2d(-v, u); };
     cv::rectangle(c.image(), {0, 0}, {c.image().cols - 1, c.image().rows - 1}, {200, 200, 200});
     for (int i = 0; i < scan.nranges; ++i) {

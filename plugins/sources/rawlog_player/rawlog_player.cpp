@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "wallslam/clock.hpp"
-#include "wallslam/io/rawlog.hpp"
+#include "wallslam/mrpt/rawlog.hpp"
 #include "wallslam/registry.hpp"
 
 namespace wallslam::sources {
@@ -67,7 +67,7 @@ class RawlogPlayer : public SourceNode {
     return file;
   }
 
-  bool wanted(const io::RawlogObservation& o) const {
+  bool wanted(const mrpt_io::RawlogObservation& o) const {
     auto match = [&](const char* param) {
       const std::string& want = ctx_.params().get_string(param);
       return want.empty() || want == o.label;
@@ -102,7 +102,7 @@ class RawlogPlayer : public SourceNode {
     }
   }
 
-  void publish(io::RawlogObservation& o) {
+  void publish(mrpt_io::RawlogObservation& o) {
     std::visit(
         [&](auto& m) {
           using T = std::decay_t<decltype(m)>;
@@ -125,7 +125,7 @@ class RawlogPlayer : public SourceNode {
   }
 
   NodeContext& ctx_;
-  io::RawlogReader reader_;
+  mrpt_io::RawlogReader reader_;
   Publisher<msgs::laser_scan_t> scan_;
   Publisher<msgs::odometry_t> odometry_;
   Publisher<msgs::imu_t> imu_;
@@ -133,7 +133,7 @@ class RawlogPlayer : public SourceNode {
   Publisher<msgs::landmark_observations_t> landmarks_;
   double retime_;
   std::size_t max_records_;
-  io::RawlogObservation next_;
+  mrpt_io::RawlogObservation next_;
   bool has_next_ = false;
   int64_t last_utime_ = 0;
   int32_t scans_ = 0, odometry_count_ = 0;

@@ -7,7 +7,7 @@
 
 #include "wallslam/geometry/pose2.hpp"
 #include "wallslam/robot.hpp"
-#include "world.hpp"
+#include "sim_world.hpp"
 
 namespace wallslam::sim {
 

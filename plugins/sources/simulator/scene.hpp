@@ -10,7 +10,7 @@
 
 #include "terrain.hpp"
 #include "wallslam/random.hpp"
-#include "world.hpp"
+#include "sim_world.hpp"
 
 namespace wallslam::sim {
 

@@ -16,7 +16,7 @@
 #include "wallslam/messages.hpp"
 #include "wallslam/random.hpp"
 #include "wallslam/robot.hpp"
-#include "world.hpp"
+#include "sim_world.hpp"
 
 namespace wallslam::sim {
 

@@ -44,7 +44,7 @@ class Simulator : public SourceNode {
   explicit Simulator(NodeContext& ctx) : ctx_(ctx) {
     const Params& p = ctx.params();
     if (p.get_string("world").empty()) throw InputError(SourceLocation("simulator"), "parameter 'world' is required");
-    world_ = std::make_unique<sim::World>(sim::load_world(p.get_string("world")));
+    world_ = std::make_unique<world::World>(world::load_world(p.get_string("world")));
     sim::SimulationOptions options;
     options.faults.laser_dropout = p.get_double("laser_dropout");
     options.faults.laser_nan = p.get_double("laser_nan");
@@ -147,7 +147,7 @@ class Simulator : public SourceNode {
   }
 
   NodeContext& ctx_;
-  std::unique_ptr<sim::World> world_;
+  std::unique_ptr<world::World> world_;
   std::unique_ptr<sim::Simulation> sim_;
   std::unique_ptr<sim::RouteFollower> follower_;
   sim::SensorSink sink_;

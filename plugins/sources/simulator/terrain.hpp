@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "world.hpp"
+#include "sim_world.hpp"
 
 namespace wallslam::sim {
 

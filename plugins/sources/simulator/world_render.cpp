@@ -4,14 +4,14 @@
 #include <cmath>
 
 #include "wallslam/io/atomic_file.hpp"
-#include "wallslam/io/canvas.hpp"
+#include "wallslam/canvas/canvas.hpp"
 
 namespace wallslam::sim {
 
 namespace {
 
 // Hill shading: light from the north-west, plus a faint height tint.
-void shade_terrain(core::io::Canvas& canvas, const World& world, const Terrain& terrain) {
+void shade_terrain(canvas::Canvas& canvas, const World& world, const Terrain& terrain) {
   cv::Mat& img = canvas.image();
   const double s = canvas.scale();
   const cv::Point origin = canvas.px(world.bounds.xmin, world.bounds.ymax);
@@ -45,7 +45,7 @@ void shade_terrain(core::io::Canvas& canvas, const World& world, const Terrain& 
 
 void render_world(const World& world, const Terrain& terrain, const std::vector<Vec2>& route,
                   const std::filesystem::path& png, double px_per_m) {
-  core::io::Canvas canvas(world.bounds.xmin, world.bounds.ymin, world.bounds.xmax, world.bounds.ymax, px_per_m);
+  canvas::Canvas canvas(world.bounds.xmin, world.bounds.ymin, world.bounds.xmax, world.bounds.ymax, px_per_m);
   shade_terrain(canvas, world, terrain);
   for (const auto& p : world.no_go) {
     canvas.fill(p.region, {120, 200, 120});

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "terrain.hpp"
-#include "world.hpp"
+#include "sim_world.hpp"
 
 namespace wallslam::sim {
 

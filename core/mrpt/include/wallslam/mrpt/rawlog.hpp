@@ -1,0 +1,88 @@
+#pragma once
+// MRPT rawlogs in and out, in terms of the bus messages.
+//
+// Both rawlog formats are read: observations-only (a stream of CObservation
+// objects) and actions/sensory-frames (CActionCollection and CSensoryFrame
+// pairs, whose odometry increments are integrated into an odometry pose).
+// Written rawlogs are observations-only and uncompressed, so that the same
+// data give the same bytes.
+
+#include <cstdint>
+#include <deque>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <variant>
+
+#include "wallslam/messages.hpp"
+
+namespace mrpt::obs {
+class CObservationOdometry;
+}
+
+namespace wallslam::mrpt_io {
+
+namespace msgs = core::msgs;
+
+using ObservationData = std::variant<msgs::laser_scan_t, msgs::odometry_t, msgs::imu_t,
+                                     msgs::sonar_ring_t, msgs::landmark_observations_t>;
+
+struct RawlogObservation {
+  std::string label;  // MRPT sensor label ("LASER", "ODOMETRY", ...)
+  int64_t utime = 0;
+  ObservationData data;
+  std::size_t record = 0;  // 0-based index of the rawlog object it came from
+  // 0-based index of the step: the sensory frame (and the action before it)
+  // in the actions/sensory-frames format, the record otherwise.
+  std::size_t frame = 0;
+};
+
+enum class RawlogFormat { Unknown, ObservationsOnly, ActionsSensoryFrames };
+
+class RawlogReader {
+ public:
+  // Throws InputError if the file cannot be opened.
+  explicit RawlogReader(const std::filesystem::path& file);
+  ~RawlogReader();
+
+  // The next observation in file order; false at the end. A corrupt or
+  // truncated record throws InputError naming the record and byte offset.
+  bool next(RawlogObservation& out);
+
+  RawlogFormat format() const { return format_; }
+  std::size_t records_read() const { return record_; }
+  // Objects of kinds the bus has no message for (images, GPS, ...).
+  std::size_t unsupported() const { return unsupported_; }
+  // Records with no valid timestamp, given one from their neighbours.
+  std::size_t untimed() const { return untimed_; }
+
+ private:
+  struct Impl;
+  bool read_record();
+  std::filesystem::path file_;
+  std::unique_ptr<Impl> impl_;
+  std::deque<RawlogObservation> pending_;
+  std::shared_ptr<mrpt::obs::CObservationOdometry> pending_odometry_;
+  RawlogFormat format_ = RawlogFormat::Unknown;
+  std::size_t record_ = 0, frame_ = 0, unsupported_ = 0, untimed_ = 0;
+};
+
+class RawlogWriter {
+ public:
+  explicit RawlogWriter(const std::filesystem::path& file);  // throws InputError
+  ~RawlogWriter();
+  void write(const msgs::laser_scan_t& scan, const std::string& label = "LASER");
+  void write(const msgs::odometry_t& odometry, const std::string& label = "ODOMETRY");
+  void write(const msgs::imu_t& imu, const std::string& label = "IMU");
+  void write(const msgs::sonar_ring_t& sonar, const std::string& label = "SONAR");
+  void write(const msgs::landmark_observations_t& obs, const std::string& label = "LANDMARKS");
+  void close();
+  std::size_t written() const { return written_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::size_t written_ = 0;
+};
+
+}  // namespace wallslam::mrpt_io

@@ -1,0 +1,58 @@
+#include "filter_backend.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "wallslam/geometry/angles.hpp"
+
+namespace wallslam::filters {
+
+InitMethod parse_init_method(const std::string& name) {
+  if (name == "paper") return InitMethod::Paper;
+  if (name == "large_variance") return InitMethod::LargeVariance;
+  if (name == "full") return InitMethod::Full;
+  throw std::invalid_argument("unknown initialisation '" + name + "' (paper, large_variance or full)");
+}
+
+std::optional<Eigen::Index> negative_variance(const Eigen::MatrixXd& p, const std::vector<Eigen::Index>& idx) {
+  double scale = 0;
+  for (Eigen::Index i : idx) scale = std::max(scale, std::abs(p(i, i)));
+  for (Eigen::Index i : idx)
+    if (!(p(i, i) >= -1e-12 * scale)) return i;  // also catches NaN
+  return std::nullopt;
+}
+
+void symmetrize(Eigen::MatrixXd& m) {
+  // Tile by tile, so that both the tile and its mirror stay in cache (a
+  // plain double loop walks one of them across rows: a cache miss per
+  // element on large maps).
+  constexpr Eigen::Index kTile = 64;
+  const Eigen::Index n = m.rows();
+  for (Eigen::Index j0 = 0; j0 < n; j0 += kTile)
+    for (Eigen::Index i0 = 0; i0 <= j0; i0 += kTile) {
+      const Eigen::Index j1 = std::min(n, j0 + kTile), i1 = std::min(n, i0 + kTile);
+      for (Eigen::Index j = j0; j < j1; ++j)
+        for (Eigen::Index i = i0; i < std::min(i1, j); ++i) {
+          const double v = 0.5 * (m(i, j) + m(j, i));
+          m(i, j) = v;
+          m(j, i) = v;
+        }
+    }
+}
+
+PoseStep compose_pose(const Eigen::Vector3d& pose, const Eigen::Vector3d& d, const Eigen::Matrix3d& q) {
+  const double c = std::cos(pose.z()), s = std::sin(pose.z());
+  PoseStep step;
+  step.pose = Eigen::Vector3d(pose.x() + c * d.x() - s * d.y(), pose.y() + s * d.x() + c * d.y(),
+                              geometry::wrap_angle(pose.z() + d.z()));
+  step.j_pose = Eigen::Matrix3d::Identity();
+  step.j_pose(0, 2) = -s * d.x() - c * d.y();
+  step.j_pose(1, 2) = c * d.x() - s * d.y();
+  Eigen::Matrix3d j_delta = Eigen::Matrix3d::Identity();
+  j_delta.topLeftCorner<2, 2>() << c, -s, s, c;
+  step.noise = j_delta * q * j_delta.transpose();
+  return step;
+}
+
+}  // namespace wallslam::filters

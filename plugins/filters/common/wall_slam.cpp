@@ -1,0 +1,468 @@
+#include "wall_slam.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+
+#include "wallslam/geometry/angles.hpp"
+
+namespace wallslam::filters {
+
+namespace msgs = core::msgs;
+using geometry::angle_diff;
+
+struct WallSlam::Observation {
+  const msgs::wall_observation_t* msg = nullptr;
+  SensorGeometry geometry;
+  Eigen::Vector2d z;       // rho, alpha in the scan plane
+  Eigen::Matrix2d r;       // their covariance
+  Vec2 q[2];               // ends of the observed extent, scan plane
+  Vec2 world[2];           // where those ends are, from the current pose
+};
+
+WallSlam::WallSlam(std::unique_ptr<FilterBackend> backend, WallSlamOptions options)
+    : backend_(std::move(backend)), options_(options) {}
+
+void WallSlam::start(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov) { backend_->reset(pose, cov); }
+
+void WallSlam::predict(const msgs::motion_t& m) {
+  pitch_ = m.pitch;
+  roll_ = m.roll;
+  if (m.flags & msgs::motion_t::FLAG_FIRST) return;
+  Eigen::Matrix3d q;
+  for (int i = 0; i < 9; ++i) q(i / 3, i % 3) = m.cov[i];
+  backend_->predict(Eigen::Vector3d(m.dx, m.dy, m.dtheta), q);
+  ++stats_.predictions;
+}
+
+bool WallSlam::lost() const {
+  const Eigen::Matrix3d p = backend_->pose_cov();
+  return std::sqrt(std::max(0.0, p(0, 0) + p(1, 1))) > options_.lost_sigma;
+}
+
+WallSlam::Observation WallSlam::prepare(const msgs::wall_observation_t& w, const SensorGeometry& g) const {
+  Observation o;
+  o.msg = &w;
+  o.geometry = g;
+  o.z = Eigen::Vector2d(w.rho, w.alpha);
+  o.r << w.cov[0], w.cov[1], w.cov[2], w.cov[3];
+  o.r(0, 0) += options_.rho_noise_floor * options_.rho_noise_floor;
+  o.r(1, 1) += options_.alpha_noise_floor * options_.alpha_noise_floor;
+  o.q[0] = Vec2(w.x0, w.y0);
+  o.q[1] = Vec2(w.x1, w.y1);
+  const Eigen::Vector3d pose = backend_->pose();
+  for (int e = 0; e < 2; ++e) o.world[e] = place_point(pose, o.q[e], g).point;
+  return o;
+}
+
+std::optional<double> WallSlam::distance(const Observation& o, const MapWall& w) {
+  // Exact estimates (the compressed filter brings the points up first), so
+  // that both filters gate alike.
+  backend_->activate({w.p[0], w.p[1]});
+  const Eigen::Vector3d pose = backend_->pose();
+  const Vec2 p0 = backend_->point(w.p[0]), p1 = backend_->point(w.p[1]);
+  const WallPrediction pred = predict_wall(pose, p0, p1, o.geometry);
+  if (!pred.valid) return std::nullopt;
+  // The observed extent must lie on (or near) the map wall's extent.
+  const Vec2 t(-std::sin(o.z.y()), std::cos(o.z.y()));
+  const double m0 = t.dot(pred.image[0]), m1 = t.dot(pred.image[1]);
+  const double o0 = t.dot(o.q[0]), o1 = t.dot(o.q[1]);
+  const double gap = std::max(std::min(o0, o1) - std::max(m0, m1), std::min(m0, m1) - std::max(o0, o1));
+  if (gap > options_.association_overlap) return std::nullopt;
+  Eigen::Vector2d nu = o.z - pred.z;
+  nu.y() = angle_diff(o.z.y(), pred.z.y());
+  const Eigen::MatrixXd s = backend_->innovation_cov({w.p[0], w.p[1]}, pred.jacobian, o.r);
+  return nu.dot(s.inverse() * nu);
+}
+
+WallDecision WallSlam::associate(const Observation& o, const std::vector<char>& taken) {
+  const int proposed = o.msg->map_id;
+  if (proposed >= 0 && proposed < static_cast<int>(walls_.size()) && !taken[static_cast<std::size_t>(proposed)]) {
+    const auto d = distance(o, walls_[static_cast<std::size_t>(proposed)]);
+    if (d && *d <= options_.gate_chi2) return {proposed};
+  }
+  // Nearest neighbour among the other walls around the observation.
+  const Vec2 middle = 0.5 * (o.world[0] + o.world[1]);
+  const double radius = 0.5 * (o.world[1] - o.world[0]).norm() + 10.0;
+  int best = -1;
+  double best_d = options_.gate_chi2;
+  for (int id : grid_.near(middle, radius)) {
+    if (id == proposed || taken[static_cast<std::size_t>(id)]) continue;
+    const auto d = distance(o, walls_[static_cast<std::size_t>(id)]);
+    if (d && *d <= best_d) {
+      best_d = *d;
+      best = id;
+    }
+  }
+  if (best >= 0) return {best};
+  if (o.msg->is_new_wall && (o.q[1] - o.q[0]).norm() >= options_.min_new_wall_length) return {WallDecision::kNew};
+  return {WallDecision::kSkip};
+}
+
+void WallSlam::trace(char kind, int feature, const Eigen::VectorXd& nu, const Eigen::MatrixXd& s,
+                     bool accepted) const {
+  if (!trace_) return;
+  UpdateRecord r;
+  r.utime = utime_;
+  r.kind = kind;
+  r.feature = feature;
+  r.innovation = nu;
+  r.nis = s.rows() > 0 ? nu.dot(s.ldlt().solve(nu)) : 0.0;
+  r.accepted = accepted;
+  trace_(r);
+}
+
+void WallSlam::observe_walls(const msgs::wall_observations_t& scan) {
+  utime_ = scan.utime;
+  const std::size_t index = static_cast<std::size_t>(stats_.scans++);
+  pitch_ = scan.pitch;
+  roll_ = scan.roll;
+  SensorGeometry g;
+  g.mount_x = scan.sensor_pose[0];
+  g.mount_y = scan.sensor_pose[1];
+  g.mount_z = scan.sensor_pose[2];
+  g.mount_yaw = scan.sensor_pose[3];
+  g.pitch = scan.pitch;
+  g.roll = scan.roll;
+  std::vector<Observation> obs;
+  for (const auto& w : scan.walls) obs.push_back(prepare(w, g));
+
+  std::vector<WallDecision> decisions;
+  if (replay_) {
+    decisions = index < replay_->size() ? (*replay_)[index] : std::vector<WallDecision>(obs.size());
+    decisions.resize(obs.size());
+  } else {
+    std::vector<char> taken(walls_.size(), 0);
+    for (const auto& o : obs) {
+      decisions.push_back(associate(o, taken));
+      if (decisions.back().map_wall >= 0) taken[static_cast<std::size_t>(decisions.back().map_wall)] = 1;
+      else if (o.msg->map_id >= 0) ++stats_.gate_rejections;
+    }
+  }
+  if (record_) {
+    record_->resize(index + 1);
+    (*record_)[index] = decisions;
+  }
+  // Known walls first (in the order seen), then the new ones.
+  for (std::size_t i = 0; i < obs.size(); ++i)
+    if (decisions[i].map_wall >= 0) update_wall(walls_[static_cast<std::size_t>(decisions[i].map_wall)], obs[i]);
+  std::vector<int> created(obs.size(), -1);
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    if (decisions[i].map_wall == WallDecision::kNew) created[i] = add_wall(obs[i], obs, decisions, created);
+    else if (decisions[i].map_wall == WallDecision::kSkip) ++stats_.skipped;
+  }
+}
+
+void WallSlam::update_wall(MapWall& w, const Observation& o) {
+  backend_->activate({w.p[0], w.p[1]});
+  const Eigen::Vector3d pose = backend_->pose();
+  const WallPrediction pred = predict_wall(pose, backend_->point(w.p[0]), backend_->point(w.p[1]), o.geometry);
+  if (!pred.valid) return;
+  Eigen::Vector2d nu = o.z - pred.z;
+  nu.y() = angle_diff(o.z.y(), pred.z.y());
+  const Eigen::MatrixXd s = backend_->innovation_cov({w.p[0], w.p[1]}, pred.jacobian, o.r);
+  const double nis = nu.dot(s.inverse() * nu);
+  const bool accepted = backend_->update({w.p[0], w.p[1]}, nu, pred.jacobian, o.r);
+  if (accepted) {
+    ++stats_.wall_updates;
+    stats_.wall_nis_sum += nis;
+  } else {
+    ++stats_.failed_updates;
+  }
+  trace('w', w.id, nu, s, accepted);
+  ++w.observations;
+  if (options_.use_endpoints) update_endpoints(w, o);
+  if (options_.extend_walls) extend_ends(w, o);
+  rebin(w);
+}
+
+void WallSlam::update_endpoints(MapWall& w, const Observation& o) {
+  bool used[2] = {false, false};
+  for (int e = 0; e < 2; ++e) {
+    if (!o.msg->end_real[e]) continue;
+    const double seen = o.msg->end_bearing[e];
+    const Eigen::Vector3d pose = backend_->pose();
+    // The map end this is: the one whose bearing is closer.
+    const BearingPrediction ends[2] = {predict_bearing(pose, backend_->point(w.p[0]), o.geometry),
+                                       predict_bearing(pose, backend_->point(w.p[1]), o.geometry)};
+    const int k = std::abs(angle_diff(seen, ends[0].bearing)) <= std::abs(angle_diff(seen, ends[1].bearing)) ? 0 : 1;
+    if (used[k]) continue;
+    used[k] = true;
+    const BearingPrediction& pred = ends[k];
+    Eigen::VectorXd nu(1);
+    nu(0) = angle_diff(seen, pred.bearing);
+    Eigen::MatrixXd r(1, 1);
+    r(0, 0) = o.msg->end_var[e] + options_.alpha_noise_floor * options_.alpha_noise_floor;
+    const Eigen::MatrixXd s = backend_->innovation_cov({w.p[k]}, pred.jacobian, r);
+    if (nu(0) * nu(0) / s(0, 0) > options_.bearing_gate_chi2) {
+      trace('e', w.id, nu, s, false);
+      continue;
+    }
+    const bool accepted = backend_->update({w.p[k]}, nu, pred.jacobian, r);
+    if (accepted) {
+      ++stats_.endpoint_updates;
+      w.real[k] = true;
+    }
+    trace('e', w.id, nu, s, accepted);
+  }
+}
+
+void WallSlam::extend_ends(MapWall& w, const Observation& o) {
+  // An open end slides out, along the wall, to the furthest point seen.
+  const Vec2 p0 = backend_->point(w.p[0]), p1 = backend_->point(w.p[1]);
+  const double length = (p1 - p0).norm();
+  if (length < 1e-6) return;
+  const Vec2 u = (p1 - p0) / length;
+  const Eigen::Vector3d pose = backend_->pose();
+  double lo = 0, hi = length;
+  for (int e = 0; e < 2; ++e) {
+    const double s = u.dot(place_point(pose, o.q[e], o.geometry).point - p0);
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  const double grow = options_.extend_margin;
+  double start = 0;  // where p0 now is, along u from the old p0
+  if (!w.real[0] && lo < -grow && point_walls_[w.p[0]].size() == 1) {
+    backend_->extend_point(w.p[0], w.p[1], (length - lo) / length);
+    start = lo;
+    ++stats_.extended_ends;
+  }
+  if (!w.real[1] && hi > length + grow && point_walls_[w.p[1]].size() == 1) {
+    backend_->extend_point(w.p[1], w.p[0], (hi - start) / (length - start));
+    ++stats_.extended_ends;
+  }
+}
+
+int WallSlam::add_wall(const Observation& o, const std::vector<Observation>& all,
+                       const std::vector<WallDecision>& decisions, const std::vector<int>& created) {
+  const Eigen::Vector3d pose = backend_->pose();
+  const auto* m = o.msg;
+  // Corners: an end shared with a wall of the map (or one just added).
+  int reuse[2] = {-1, -1};
+  for (int e = 0; e < 2; ++e) {
+    const int j = m->corner_with[e];
+    if (m->end_kind[e] != msgs::wall_observation_t::END_CORNER || j < 0 || j >= static_cast<int>(all.size())) continue;
+    const int other = decisions[static_cast<std::size_t>(j)].map_wall >= 0 ? decisions[static_cast<std::size_t>(j)].map_wall
+                                                                           : created[static_cast<std::size_t>(j)];
+    if (other < 0) continue;
+    double best = options_.corner_reuse_distance;
+    for (int k = 0; k < 2; ++k) {
+      const int p = walls_[static_cast<std::size_t>(other)].p[k];
+      const double d = (backend_->point(p) - o.world[e]).norm();
+      if (d < best) {
+        best = d;
+        reuse[e] = p;
+      }
+    }
+  }
+  if (reuse[0] >= 0 && reuse[0] == reuse[1]) return -1;
+
+  // Scan-plane covariance of the two ends: the line's, plus their positions
+  // along it (from the end bearings where real, else unknown).
+  const double rho = o.z.x(), alpha = o.z.y();
+  const Vec2 n(std::cos(alpha), std::sin(alpha)), t(-std::sin(alpha), std::cos(alpha));
+  Eigen::Matrix<double, 4, 2> j_line;
+  Eigen::Matrix4d c_scan = Eigen::Matrix4d::Zero();
+  for (int e = 0; e < 2; ++e) {
+    const double s = t.dot(o.q[e]);
+    j_line.block<2, 1>(2 * e, 0) = n;
+    j_line.block<2, 1>(2 * e, 1) = rho * t - s * n;
+    double sigma = options_.unseen_end_sigma;
+    if (m->end_real[e]) {
+      const double range = o.q[e].norm();
+      const double incidence = std::max(0.2, std::abs(n.dot(o.q[e] / std::max(1e-9, range))));
+      sigma = range * std::sqrt(m->end_var[e]) / incidence;
+    }
+    c_scan.block<2, 2>(2 * e, 2 * e) += sigma * sigma * t * t.transpose();
+  }
+  c_scan += j_line * o.r * j_line.transpose();
+
+  std::vector<Vec2> means;
+  std::vector<int> rows;  // which ends are new
+  Eigen::Matrix<double, 4, 3> g_all;
+  Eigen::Matrix4d d_all = Eigen::Matrix4d::Zero();
+  for (int e = 0; e < 2; ++e) {
+    const PointPlacement placed = place_point(pose, o.q[e], o.geometry);
+    g_all.middleRows<2>(2 * e) = placed.dpoint_dpose;
+    d_all.block<2, 2>(2 * e, 2 * e) = placed.dpoint_dq;
+    if (reuse[e] < 0) {
+      means.push_back(placed.point);
+      rows.push_back(e);
+    }
+  }
+  const Eigen::Matrix4d c_world = d_all * c_scan * d_all.transpose();
+  const Eigen::Index k = static_cast<Eigen::Index>(2 * rows.size());
+  Eigen::MatrixXd g(k, 3), c(k, k);
+  for (std::size_t a = 0; a < rows.size(); ++a) {
+    g.middleRows<2>(2 * static_cast<Eigen::Index>(a)) = g_all.middleRows<2>(2 * rows[a]);
+    for (std::size_t b = 0; b < rows.size(); ++b)
+      c.block<2, 2>(2 * static_cast<Eigen::Index>(a), 2 * static_cast<Eigen::Index>(b)) =
+          c_world.block<2, 2>(2 * rows[a], 2 * rows[b]);
+  }
+  std::vector<int> ids;
+  if (!means.empty()) ids = backend_->add_points(means, g, c, options_.init, options_.large_variance);
+
+  MapWall w;
+  w.id = static_cast<int>(walls_.size());
+  for (int e = 0, next = 0; e < 2; ++e) {
+    w.p[e] = reuse[e] >= 0 ? reuse[e] : ids[static_cast<std::size_t>(next++)];
+    w.real[e] = m->end_real[e] || reuse[e] >= 0;
+    if (reuse[e] >= 0) ++stats_.corners_shared;
+    point_walls_[w.p[e]].push_back(w.id);
+  }
+  w.observations = 1;
+  walls_.push_back(w);
+  rebin(w);
+  ++stats_.walls_added;
+  trace('n', w.id, Eigen::VectorXd(), Eigen::MatrixXd(), true);
+  return w.id;
+}
+
+void WallSlam::remember_landmark(int point) {
+  for (std::size_t k = 0; k < landmark_points_.size(); ++k)
+    if (landmark_points_[k] == point) landmark_seen_at_[k] = backend_->point(point);
+}
+
+void WallSlam::rebin(const MapWall& w) { grid_.place(w.id, backend_->point(w.p[0]), backend_->point(w.p[1])); }
+
+void WallSlam::observe_landmarks(const msgs::landmark_observations_t& o) {
+  utime_ = o.utime;
+  const double sx = o.sensor_pose[0], sy = o.sensor_pose[1], syaw = o.sensor_pose[2];
+  Eigen::Matrix2d r = Eigen::Vector2d(std::pow(std::max(o.range_std, options_.landmark_range_floor), 2),
+                                      std::pow(std::max(o.bearing_std, options_.landmark_bearing_floor), 2))
+                          .asDiagonal();
+  for (int i = 0; i < o.n; ++i) {
+    const Eigen::Vector2d z(o.range[static_cast<std::size_t>(i)], o.bearing[static_cast<std::size_t>(i)]);
+    const int sensor_id = o.id[static_cast<std::size_t>(i)];
+    int point = -1;
+    if (sensor_id >= 0) {
+      if (auto it = landmarks_.find(sensor_id); it != landmarks_.end()) point = it->second;
+    } else {
+      double best = options_.landmark_gate_chi2;
+      std::vector<int> candidates;
+      for (std::size_t k = 0; k < landmark_points_.size(); ++k)
+        if ((landmark_seen_at_[k] - backend_->pose().head<2>()).norm() <= options_.prior_range)
+          candidates.push_back(landmark_points_[k]);
+      if (!candidates.empty()) backend_->activate(candidates);
+      for (int p : candidates) {
+        const auto pred = predict_range_bearing(backend_->pose(), backend_->point(p), sx, sy, syaw);
+        Eigen::Vector2d nu(z.x() - pred.z.x(), angle_diff(z.y(), pred.z.y()));
+        const Eigen::MatrixXd s = backend_->innovation_cov({p}, pred.jacobian, r);
+        const double d = nu.dot(s.inverse() * nu);
+        if (d < best) {
+          best = d;
+          point = p;
+        }
+      }
+    }
+    if (point >= 0) {
+      backend_->activate({point});
+      const auto pred = predict_range_bearing(backend_->pose(), backend_->point(point), sx, sy, syaw);
+      Eigen::VectorXd nu(2);
+      nu << z.x() - pred.z.x(), angle_diff(z.y(), pred.z.y());
+      const Eigen::MatrixXd s_lm = backend_->innovation_cov({point}, pred.jacobian, r);
+      const bool accepted = backend_->update({point}, nu, pred.jacobian, r);
+      if (accepted) ++stats_.landmark_updates;
+      trace('l', point, nu, s_lm, accepted);
+      remember_landmark(point);
+      continue;
+    }
+    // A new landmark where the reading says.
+    const Eigen::Vector3d pose = backend_->pose();
+    const double c = std::cos(pose.z()), s = std::sin(pose.z());
+    const Vec2 sensor(pose.x() + c * sx - s * sy, pose.y() + s * sx + c * sy);
+    const double phi = pose.z() + syaw + z.y();
+    const Vec2 mean = sensor + z.x() * Vec2(std::cos(phi), std::sin(phi));
+    Eigen::MatrixXd g(2, 3);
+    g << 1, 0, -s * sx - c * sy - z.x() * std::sin(phi), 0, 1, c * sx - s * sy + z.x() * std::cos(phi);
+    Eigen::Matrix2d jz;
+    jz << std::cos(phi), -z.x() * std::sin(phi), std::sin(phi), z.x() * std::cos(phi);
+    const Eigen::MatrixXd cov = jz * r * jz.transpose();
+    const int id = backend_->add_points({mean}, g, cov, options_.init, options_.large_variance).front();
+    landmark_points_.push_back(id);
+    landmark_seen_at_.push_back(mean);
+    if (sensor_id >= 0) landmarks_[sensor_id] = id;
+    ++stats_.landmarks_added;
+  }
+}
+
+msgs::pose_prior_t WallSlam::prior_message(int64_t utime) {
+  // The walls near the robot, chosen by where they were last seen (the same
+  // in both filters) and read exactly.
+  const std::vector<int> near = grid_.near(backend_->pose().head<2>(), options_.prior_range);
+  std::vector<int> points;
+  for (int id : near) {
+    points.push_back(walls_[static_cast<std::size_t>(id)].p[0]);
+    points.push_back(walls_[static_cast<std::size_t>(id)].p[1]);
+  }
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (!points.empty()) backend_->activate(points);
+  msgs::pose_prior_t m{};
+  fill_pose(m, utime);
+  const Eigen::Vector3d pose = backend_->pose();
+  for (int id : near) {
+    const MapWall& w = walls_[static_cast<std::size_t>(id)];
+    const Vec2 a = backend_->point(w.p[0]), b = backend_->point(w.p[1]);
+    const double d = std::min((a - pose.head<2>()).norm(), (b - pose.head<2>()).norm());
+    if (d > options_.prior_range && (0.5 * (a + b) - pose.head<2>()).norm() > options_.prior_range) continue;
+    m.wall_id.push_back(id);
+    m.x0.push_back(a.x());
+    m.y0.push_back(a.y());
+    m.x1.push_back(b.x());
+    m.y1.push_back(b.y());
+  }
+  m.nwalls = static_cast<int32_t>(m.wall_id.size());
+  return m;
+}
+
+msgs::pose_t WallSlam::pose_message(int64_t utime) const {
+  msgs::pose_t m{};
+  fill_pose(m, utime);
+  m.status = lost() ? msgs::pose_t::STATUS_LOST : msgs::pose_t::STATUS_OK;
+  return m;
+}
+
+msgs::map_t WallSlam::map_message(int64_t utime) const {
+  msgs::map_t m{};
+  m.utime = utime;
+  m.complete = backend_->complete() ? 1 : 0;
+  m.chain_depth = backend_->chain_depth();
+  m.global_updates = backend_->global_updates();
+  std::unordered_map<int, bool> is_landmark;
+  for (int p : landmark_points_) is_landmark[p] = true;
+  std::unordered_map<int, int> landmark_label;  // point id -> sensor id
+  for (const auto& [sensor_id, point] : landmarks_) landmark_label[point] = sensor_id;
+  for (int id : backend_->point_ids()) {
+    msgs::map_point_t p{};
+    p.id = id;
+    const Vec2 x = backend_->point(id);
+    const Eigen::Matrix2d c = backend_->point_cov(id);
+    p.x = x.x();
+    p.y = x.y();
+    p.cov[0] = c(0, 0);
+    p.cov[1] = c(0, 1);
+    p.cov[2] = c(1, 1);
+    p.kind = is_landmark.count(id) ? msgs::map_point_t::KIND_LANDMARK : msgs::map_point_t::KIND_WALL_END;
+    auto label = landmark_label.find(id);
+    p.label = label == landmark_label.end() ? -1 : label->second;
+    p.level = backend_->point_level(id);
+    m.points.push_back(p);
+  }
+  m.npoints = static_cast<int32_t>(m.points.size());
+  for (const auto& w : walls_) {
+    msgs::map_wall_t mw{};
+    mw.id = w.id;
+    mw.p0 = w.p[0];
+    mw.p1 = w.p[1];
+    mw.end_real[0] = w.real[0];
+    mw.end_real[1] = w.real[1];
+    mw.observations = w.observations;
+    m.walls.push_back(mw);
+  }
+  m.nwalls = static_cast<int32_t>(m.walls.size());
+  return m;
+}
+
+}  // namespace wallslam::filters

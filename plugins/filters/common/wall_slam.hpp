@@ -1,0 +1,157 @@
+#pragma once
+// The SLAM front end shared by the EKF and the compressed EKF: it predicts
+// with the dead-reckoned motion, associates the walls (and point landmarks)
+// of each scan with the map, updates with their lines and real endpoints,
+// starts new walls (sharing corner points), and answers for the prior, the
+// pose and the map. The estimator itself is a FilterBackend.
+//
+// Map model (paper §V): the map is a set of points; a wall is a pair of
+// point ids; a corner is one point shared by two walls, so observing one
+// wall moves the other through the shared point.
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "filter_backend.hpp"
+#include "measurement_models.hpp"
+#include "wall_grid.hpp"
+#include "wallslam/messages.hpp"
+
+namespace wallslam::filters {
+
+struct WallSlamOptions {
+  InitMethod init = InitMethod::Paper;
+  double large_variance = 100.0;     // m^2, for InitMethod::LargeVariance
+  double gate_chi2 = 13.8;           // walls: 2-dof gate (99.9 %)
+  double bearing_gate_chi2 = 10.8;   // endpoints: 1-dof gate (99.9 %)
+  double rho_noise_floor = 0.01;     // m, added (as sigma) to each line's own covariance
+  double alpha_noise_floor = 0.002;  // rad
+  double unseen_end_sigma = 1.0;     // m along the wall, for ends not seen as real
+  bool use_endpoints = true;         // update with the bearings of real ends
+  bool extend_walls = true;          // move a wall's open ends out to what was seen
+  double extend_margin = 0.2;        // m: only when seen this far beyond
+  double min_new_wall_length = 1.0;  // m
+  double corner_reuse_distance = 1.0;// m: a corner joins an existing endpoint this close
+  double association_overlap = 3.0;  // m: an observed extent may lie this far off a map wall's
+  double prior_range = 45.0;         // m: walls sent in the prior
+  double lost_sigma = 5.0;           // m: position sigma beyond which the pose is "lost"
+  double landmark_gate_chi2 = 13.8;
+  double landmark_range_floor = 0.01;   // m
+  double landmark_bearing_floor = 0.002;// rad
+};
+
+struct MapWall {
+  int id = -1;
+  int p[2] = {-1, -1};      // point ids
+  bool real[2] = {false, false};
+  int observations = 0;
+};
+
+// What the association decided for each wall of a scan, so that one
+// sequence can be replayed identically through another backend.
+struct WallDecision {
+  static constexpr int kSkip = -2;
+  static constexpr int kNew = -1;
+  int map_wall = kSkip;
+};
+using DecisionLog = std::vector<std::vector<WallDecision>>;  // per scan
+
+// One measurement update, for a trace of what the filter did.
+struct UpdateRecord {
+  int64_t utime = 0;
+  char kind = 'w';        // 'w' wall line, 'e' endpoint bearing, 'l' landmark, 'n' new wall
+  int feature = -1;       // map wall (or landmark point) id
+  Eigen::VectorXd innovation;
+  double nis = 0;         // normalised innovation squared
+  bool accepted = false;
+};
+using UpdateTrace = std::function<void(const UpdateRecord&)>;
+
+struct WallSlamStats {
+  int64_t scans = 0, predictions = 0;
+  int64_t wall_updates = 0, endpoint_updates = 0, walls_added = 0, corners_shared = 0;
+  int64_t gate_rejections = 0, skipped = 0, extended_ends = 0, failed_updates = 0;
+  int64_t landmark_updates = 0, landmarks_added = 0;
+  // Normalised innovation squared of the accepted wall updates (2 dof; its
+  // mean is 2 when the filter's covariances are right).
+  double wall_nis_sum = 0;
+};
+
+class WallSlam {
+ public:
+  WallSlam(std::unique_ptr<FilterBackend> backend, WallSlamOptions options);
+
+  void start(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov);
+  void predict(const core::msgs::motion_t& motion);
+  void observe_walls(const core::msgs::wall_observations_t& walls);
+  void observe_landmarks(const core::msgs::landmark_observations_t& obs);
+  void global_update() { backend_->global_update(); }
+
+  // Brings the walls near the robot up to date (compressed filter) and
+  // lists them; call after predict().
+  core::msgs::pose_prior_t prior_message(int64_t utime);
+  core::msgs::pose_t pose_message(int64_t utime) const;
+  core::msgs::map_t map_message(int64_t utime) const;
+
+  // Test hooks: record the associations, or replay recorded ones.
+  void record_decisions(DecisionLog* log) { record_ = log; }
+  void replay_decisions(const DecisionLog* log) { replay_ = log; }
+  void trace_updates(UpdateTrace trace) { trace_ = std::move(trace); }
+
+  FilterBackend& backend() { return *backend_; }
+  const FilterBackend& backend() const { return *backend_; }
+  const std::vector<MapWall>& walls() const { return walls_; }
+  const WallSlamStats& stats() const { return stats_; }
+  bool lost() const;
+
+ private:
+  // The filter's pose, its covariance and the tilt into a pose or prior
+  // message (both carry the same fields).
+  template <class Message>
+  void fill_pose(Message& m, int64_t utime) const {
+    m.utime = utime;
+    const Eigen::Vector3d pose = backend_->pose();
+    const Eigen::Matrix3d cov = backend_->pose_cov();
+    m.x = pose.x();
+    m.y = pose.y();
+    m.theta = pose.z();
+    for (int i = 0; i < 9; ++i) m.cov[i] = cov(i / 3, i % 3);
+    m.pitch = pitch_;
+    m.roll = roll_;
+  }
+
+  struct Observation;  // one wall of a scan, prepared for the filter
+  Observation prepare(const core::msgs::wall_observation_t& w, const SensorGeometry& geometry) const;
+  // Mahalanobis distance of an observation from a map wall (nullopt: no overlap).
+  std::optional<double> distance(const Observation& o, const MapWall& w);
+  WallDecision associate(const Observation& o, const std::vector<char>& taken);
+  void update_wall(MapWall& w, const Observation& o);
+  void update_endpoints(MapWall& w, const Observation& o);
+  void extend_ends(MapWall& w, const Observation& o);
+  int add_wall(const Observation& o, const std::vector<Observation>& all, const std::vector<WallDecision>& decisions,
+               const std::vector<int>& created);
+  void rebin(const MapWall& w);
+  void remember_landmark(int point);
+
+  std::unique_ptr<FilterBackend> backend_;
+  WallSlamOptions options_;
+  std::vector<MapWall> walls_;
+  std::unordered_map<int, std::vector<int>> point_walls_;  // point id -> walls using it
+  std::unordered_map<int, int> landmarks_;                 // sensor landmark id -> point id
+  std::vector<int> landmark_points_;
+  std::vector<Vec2> landmark_seen_at_;  // where each was last observed (chooses candidates)
+  WallGrid grid_;
+  WallSlamStats stats_;
+  double pitch_ = 0, roll_ = 0;
+  DecisionLog* record_ = nullptr;
+  const DecisionLog* replay_ = nullptr;
+  UpdateTrace trace_;
+  int64_t utime_ = 0;  // of the scan being processed
+  void trace(char kind, int feature, const Eigen::VectorXd& nu, const Eigen::MatrixXd& s, bool accepted) const;
+};
+
+}  // namespace wallslam::filters
