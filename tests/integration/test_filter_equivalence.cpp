@@ -70,7 +70,6 @@ TEST(FilterEquivalence, CompressedEqualsEkfOnTwoThousandRecordedScans) {
   ASSERT_GE(rec.walls.size(), 2000u);
 
   filters::WallSlamOptions options;
-  options.init = filters::InitMethod::Full;
   filters::CekfOptions small;
   small.visible_map_max_points = 24;  // a deep chain
   small.max_chain_depth = 1000;

@@ -7,6 +7,31 @@
 
 namespace wallslam::filters {
 
+// The compressed filter's own parameters; the defaults are the backend's.
+struct CekfNodeOptions {
+  // Two points per wall, the shared corners notwithstanding.
+  int visible_map_max_walls = CekfOptions{}.visible_map_max_points / 2;
+  int max_chain_depth = CekfOptions{}.max_chain_depth;
+  double global_update_period = 0;  // s; 0: never on a timer
+
+  CekfOptions backend() const { return {2 * visible_map_max_walls, max_chain_depth}; }
+};
+
+const core::ParamTable<CekfNodeOptions>& cekf_params() {
+  using C = CekfNodeOptions;
+  static const auto table =
+      core::ParamTable<C>()
+          .add("visible_map_max_walls", &C::visible_map_max_walls, "walls",
+               "Begin a new visible map when it holds this many walls' points")
+          .min(1)
+          .add("max_chain_depth", &C::max_chain_depth, "maps", "Local maps below the visible map before a global update")
+          .min(1)
+          .add("global_update_period", &C::global_update_period, "s",
+               "Also do a global update this often (0: never on a timer)")
+          .min(0);
+  return table;
+}
+
 class CekfNode : public filters::SlamNode {
  public:
   static core::PluginSpec spec() {
@@ -14,25 +39,16 @@ class CekfNode : public filters::SlamNode {
                        "Wall and landmark SLAM with the compressed EKF: a visible map updated at constant cost, "
                        "older maps as a chain of local maps, single-feature move-up, global updates on demand");
     filters::add_slam_node_interface(s);
-    s.param("visible_map_max_walls", 40, "walls", "Begin a new visible map when it holds this many walls' points")
-        .min(1);
-    s.param("max_chain_depth", 12, "maps", "Local maps below the visible map before a global update").min(1);
-    s.param("global_update_period", 0.0, "s", "Also do a global update this often (0: never on a timer)").min(0);
+    cekf_params().declare(s);
     return s;
   }
 
-  explicit CekfNode(core::NodeContext& ctx) : SlamNode(ctx, [&ctx] { return make_backend(ctx.params()); }) {
-    period_us_ = static_cast<int64_t>(ctx.params().get_double("global_update_period") * 1e6);
-  }
+  explicit CekfNode(core::NodeContext& ctx) : CekfNode(ctx, cekf_params().read(ctx.params())) {}
 
  private:
-  static std::unique_ptr<filters::FilterBackend> make_backend(const core::Params& p) {
-    CekfOptions o;
-    // Two points per wall, the shared corners notwithstanding.
-    o.visible_map_max_points = 2 * static_cast<int>(p.get_int("visible_map_max_walls"));
-    o.max_chain_depth = static_cast<int>(p.get_int("max_chain_depth"));
-    return std::make_unique<CekfBackend>(o);
-  }
+  CekfNode(core::NodeContext& ctx, const CekfNodeOptions& o)
+      : SlamNode(ctx, [o] { return std::make_unique<CekfBackend>(o.backend()); }),
+        period_us_(static_cast<int64_t>(o.global_update_period * 1e6)) {}
 
   void after_scan(int64_t utime) override {
     if (period_us_ <= 0) return;

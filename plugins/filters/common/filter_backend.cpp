@@ -8,13 +8,6 @@
 
 namespace wallslam::filters {
 
-InitMethod parse_init_method(const std::string& name) {
-  if (name == "paper") return InitMethod::Paper;
-  if (name == "large_variance") return InitMethod::LargeVariance;
-  if (name == "full") return InitMethod::Full;
-  throw std::invalid_argument("unknown initialisation '" + name + "' (paper, large_variance or full)");
-}
-
 std::optional<Eigen::Index> negative_variance(const Eigen::MatrixXd& p, const std::vector<Eigen::Index>& idx) {
   double scale = 0;
   for (Eigen::Index i : idx) scale = std::max(scale, std::abs(p(i, i)));

@@ -22,7 +22,6 @@ enum class InitMethod {
   LargeVariance,  // a large variance, no correlation: consistent, forgets the first view
   Full,           // the textbook augmentation: correlated with everything through the pose
 };
-InitMethod parse_init_method(const std::string& name);  // throws std::invalid_argument
 
 // A numerical problem met by a backend (the step it happened at, and what).
 using HealthReport = std::function<void(const std::string& what)>;

@@ -21,12 +21,12 @@ namespace wallslam::filters {
 
 struct HeadingBiasOptions {
   double time_constant = 150;  // s; 0: off
-  double max_rate = 3e-4;    // rad/s: corrections clamped to this times the scan interval
+  double max_rate_deg_s = 0.02;  // corrections clamped to this times the scan interval
 };
 
 class HeadingBiasObserver {
  public:
-  explicit HeadingBiasObserver(HeadingBiasOptions o = {}) : o_(o) {}
+  explicit HeadingBiasObserver(HeadingBiasOptions o = {});
 
   bool enabled() const { return o_.time_constant > 0; }
   // The motion's turn without the estimated bias, over `dt` seconds of which
@@ -39,6 +39,7 @@ class HeadingBiasObserver {
 
  private:
   HeadingBiasOptions o_;
+  double max_rate_;  // rad/s
   double bias_ = 0;
 };
 

@@ -13,37 +13,10 @@ namespace msgs = core::msgs;
 using core::PluginSpec;
 
 void add_slam_node_interface(PluginSpec& s) {
-  s.choice("init_method", "full", {"full", "paper", "large_variance"},
-           "How new wall ends enter the state: full (correlated with everything through the pose), "
-           "paper (scan-fit plus pose variance, pose correlation only), large_variance (consistent, forgets the first view)");
-  s.param("large_variance", 100.0, "m^2", "Variance of new points for init_method=large_variance").min(1e-6);
-  s.param("gate_chi2", 13.8, "", "Walls: Mahalanobis gate (2 dof; 13.8 = 99.9 %)").min(0.1);
-  s.param("endpoint_gate_chi2", 10.8, "", "Endpoint bearings: Mahalanobis gate (1 dof)").min(0.1);
-  s.param("rho_noise_floor", 0.01, "m", "Added (as a sigma) to each observed wall distance").min(0);
-  s.param("alpha_noise_floor_deg", 0.11, "deg", "Added (as a sigma) to each observed wall angle and end bearing").min(0);
-  s.param("unseen_end_sigma", 1.0, "m", "Sigma along the wall of a new wall's ends that were not seen as real").min(0.01);
-  s.param("use_endpoints", true, "", "Update with the bearings of real wall ends");
-  s.param("extend_walls", true, "", "Move a wall's open ends out to what was seen of it");
-  s.param("min_new_wall_length", 1.0, "m", "Shortest new wall added to the map").min(0);
-  s.param("corner_reuse_distance", 1.0, "m", "A new wall's corner joins an existing endpoint this close").min(0);
-  s.param("association_overlap", 3.0, "m", "An observed extent may lie this far beyond a map wall's ends").min(0);
-  s.param("prior_range", 45.0, "m", "Map walls within this distance go into the prior").min(0);
-  s.param("lost_sigma", 5.0, "m", "Position sigma beyond which the pose is reported lost").min(0);
-  s.param("landmark_gate_chi2", 13.8, "", "Landmarks without an id: Mahalanobis gate (2 dof)").min(0.1);
-  s.param("landmark_range_floor", 0.01, "m", "Smallest landmark range sigma").min(0);
-  s.param("landmark_bearing_floor_deg", 0.11, "deg", "Smallest landmark bearing sigma").min(0);
-  s.param("initial_pose", std::vector<double>{0, 0, 0}, "m, m, rad", "Pose at the first scan").size(3);
-  s.param("initial_sigma", std::vector<double>{0.0, 0.0, 0.0}, "m, m, deg",
-          "Sigma of the initial pose (0: the map frame is the start pose)").size(3);
+  wall_slam_params().declare(s);
+  slam_node_params().declare(s);
   GroundTruthAnchor::declare(s, "initial_pose");
-  s.param("trace_file", "", "",
-          "If set, every measurement update as CSV (t,kind,feature,nu0,nu1,nis,accepted; output folder)");
-  s.param("map_every", 0, "scans", "Publish the map every this many scans (0: only at the end)").min(0);
-  s.param("heading_bias_time_constant", 150.0, "s",
-          "Learn the dead reckoning's heading-rate bias from the map's heading corrections over about this long, "
-          "and take it off each motion (0: off)").min(0);
-  s.param("heading_bias_max_deg_s", 0.02, "deg/s", "Largest heading-rate bias learned (and per-scan correction used)")
-      .min(1e-6);
+  heading_bias_params().declare(s);
   s.subscribes_port<msgs::motion_t>("motion", "Dead-reckoned motion between scans, with tilt");
   s.subscribes_port<msgs::wall_observations_t>("walls", "Walls found in each scan", false);
   s.subscribes_port<msgs::landmark_observations_t>("landmarks", "Range-bearing point landmarks", false);
@@ -53,53 +26,20 @@ void add_slam_node_interface(PluginSpec& s) {
   s.publishes_port<msgs::map_t>("map", "The map: points with covariance, walls as point pairs");
 }
 
-namespace {
-
-WallSlamOptions slam_options(const core::Params& p) {
-  WallSlamOptions o;
-  o.init = parse_init_method(p.get_string("init_method"));
-  o.large_variance = p.get_double("large_variance");
-  o.gate_chi2 = p.get_double("gate_chi2");
-  o.bearing_gate_chi2 = p.get_double("endpoint_gate_chi2");
-  o.rho_noise_floor = p.get_double("rho_noise_floor");
-  o.alpha_noise_floor = geometry::deg2rad(p.get_double("alpha_noise_floor_deg"));
-  o.unseen_end_sigma = p.get_double("unseen_end_sigma");
-  o.use_endpoints = p.get_bool("use_endpoints");
-  o.extend_walls = p.get_bool("extend_walls");
-  o.min_new_wall_length = p.get_double("min_new_wall_length");
-  o.corner_reuse_distance = p.get_double("corner_reuse_distance");
-  o.association_overlap = p.get_double("association_overlap");
-  o.prior_range = p.get_double("prior_range");
-  o.lost_sigma = p.get_double("lost_sigma");
-  o.landmark_gate_chi2 = p.get_double("landmark_gate_chi2");
-  o.landmark_range_floor = p.get_double("landmark_range_floor");
-  o.landmark_bearing_floor = geometry::deg2rad(p.get_double("landmark_bearing_floor_deg"));
-  return o;
-}
-
-HeadingBiasOptions heading_bias_options(const core::Params& p) {
-  HeadingBiasOptions o;
-  o.time_constant = p.get_double("heading_bias_time_constant");
-  o.max_rate = geometry::deg2rad(p.get_double("heading_bias_max_deg_s"));
-  return o;
-}
-
-}  // namespace
-
 SlamNode::SlamNode(core::NodeContext& ctx, const BackendFactory& make_backend)
     : ctx_(ctx),
       prior_pub_(ctx.publisher<msgs::pose_prior_t>("prior")),
       pose_pub_(ctx.publisher<msgs::pose_t>("pose")),
       map_pub_(ctx.publisher<msgs::map_t>("map")),
       anchor_(ctx),
-      heading_bias_(heading_bias_options(ctx.params())) {
+      options_(slam_node_params().read(ctx.params())),
+      heading_bias_(heading_bias_params().read(ctx.params())) {
   const core::Params& p = ctx.params();
   std::unique_ptr<FilterBackend> backend = make_backend();
   backend->set_health_report([&ctx](const std::string& what) { ctx.metrics().fault("covariance", what); });
-  slam_ = std::make_unique<WallSlam>(std::move(backend), slam_options(p));
-  map_every_ = static_cast<int>(p.get_int("map_every"));
-  if (!p.get_string("trace_file").empty()) {
-    trace_output_ = std::make_unique<core::io::AtomicOutput>(ctx.output_dir() / p.get_string("trace_file"));
+  slam_ = std::make_unique<WallSlam>(std::move(backend), wall_slam_params().read(p));
+  if (!options_.trace_file.empty()) {
+    trace_output_ = std::make_unique<core::io::AtomicOutput>(ctx.output_dir() / options_.trace_file);
     trace_.open(trace_output_->temp_path());
     trace_ << "t,kind,feature,nu0,nu1,nis,accepted\n";
     slam_->trace_updates([this](const UpdateRecord& r) { write_trace(r); });
@@ -133,8 +73,8 @@ void SlamNode::on_motion(const msgs::motion_t& m) {
     end_scan(pending_pose_);
   }
   if (!started_) {
-    const auto& x = ctx_.params().get_doubles("initial_pose");
-    const auto& s = ctx_.params().get_doubles("initial_sigma");
+    const auto& x = options_.initial_pose;
+    const auto& s = options_.initial_sigma;
     const Eigen::Vector3d sigma(s[0], s[1], geometry::deg2rad(s[2]));
     Eigen::Vector3d start(x[0], x[1], x[2]);
     if (anchor_.wanted()) {
@@ -198,7 +138,7 @@ void SlamNode::end_scan(int64_t utime) {
   pose_pub_.publish(slam_->pose_message(utime));
   ++scans_;
   after_scan(utime);
-  if (map_every_ > 0 && scans_ % map_every_ == 0) publish_map(utime);
+  if (options_.map_every > 0 && scans_ % options_.map_every == 0) publish_map(utime);
 }
 
 void SlamNode::global_update(const std::string& reason) {

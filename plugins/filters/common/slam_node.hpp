@@ -16,6 +16,7 @@
 
 #include "ground_truth_anchor.hpp"
 #include "heading_bias_observer.hpp"
+#include "slam_parameters.hpp"
 #include "wallslam/io/atomic_file.hpp"
 #include "wall_slam.hpp"
 #include "wallslam/plugin.hpp"
@@ -61,6 +62,7 @@ class SlamNode : public core::Node {
   int64_t pending_pose_ = -1;   // a scan whose walls have not come yet
   std::deque<core::msgs::landmark_observations_t> landmarks_;
   GroundTruthAnchor anchor_;
+  SlamNodeOptions options_;
   HeadingBiasObserver heading_bias_;
   // The scan being processed: its interval, the odometry's share of its
   // turn, and the heading right after its prediction.
@@ -70,7 +72,6 @@ class SlamNode : public core::Node {
   } turn_;
   std::unique_ptr<core::io::AtomicOutput> trace_output_;
   std::ofstream trace_;
-  int map_every_ = 0;
   int64_t scans_ = 0;
 };
 

@@ -22,7 +22,10 @@ struct WallSlam::Observation {
 };
 
 WallSlam::WallSlam(std::unique_ptr<FilterBackend> backend, WallSlamOptions options)
-    : backend_(std::move(backend)), options_(options) {}
+    : backend_(std::move(backend)),
+      options_(options),
+      alpha_floor_(geometry::deg2rad(options.alpha_noise_floor_deg)),
+      landmark_bearing_floor_(geometry::deg2rad(options.landmark_bearing_floor_deg)) {}
 
 void WallSlam::start(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov) { backend_->reset(pose, cov); }
 
@@ -48,7 +51,7 @@ WallSlam::Observation WallSlam::prepare(const msgs::wall_observation_t& w, const
   o.z = Eigen::Vector2d(w.rho, w.alpha);
   o.r << w.cov[0], w.cov[1], w.cov[2], w.cov[3];
   o.r(0, 0) += options_.rho_noise_floor * options_.rho_noise_floor;
-  o.r(1, 1) += options_.alpha_noise_floor * options_.alpha_noise_floor;
+  o.r(1, 1) += alpha_floor_ * alpha_floor_;
   o.q[0] = Vec2(w.x0, w.y0);
   o.q[1] = Vec2(w.x1, w.y1);
   const Eigen::Vector3d pose = backend_->pose();
@@ -193,7 +196,7 @@ void WallSlam::update_endpoints(MapWall& w, const Observation& o) {
     Eigen::VectorXd nu(1);
     nu(0) = angle_diff(seen, pred.bearing);
     Eigen::MatrixXd r(1, 1);
-    r(0, 0) = o.msg->end_var[e] + options_.alpha_noise_floor * options_.alpha_noise_floor;
+    r(0, 0) = o.msg->end_var[e] + alpha_floor_ * alpha_floor_;
     const Eigen::MatrixXd s = backend_->innovation_cov({w.p[k]}, pred.jacobian, r);
     if (nu(0) * nu(0) / s(0, 0) > options_.bearing_gate_chi2) {
       trace('e', w.id, nu, s, false);
@@ -330,7 +333,7 @@ void WallSlam::observe_landmarks(const msgs::landmark_observations_t& o) {
   utime_ = o.utime;
   const double sx = o.sensor_pose[0], sy = o.sensor_pose[1], syaw = o.sensor_pose[2];
   Eigen::Matrix2d r = Eigen::Vector2d(std::pow(std::max(o.range_std, options_.landmark_range_floor), 2),
-                                      std::pow(std::max(o.bearing_std, options_.landmark_bearing_floor), 2))
+                                      std::pow(std::max(o.bearing_std, landmark_bearing_floor_), 2))
                           .asDiagonal();
   for (int i = 0; i < o.n; ++i) {
     const Eigen::Vector2d z(o.range[static_cast<std::size_t>(i)], o.bearing[static_cast<std::size_t>(i)]);

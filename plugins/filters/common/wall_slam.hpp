@@ -23,13 +23,15 @@
 
 namespace wallslam::filters {
 
+// Every field is a parameter of the SLAM filters (slam_parameters.cpp binds
+// them); these defaults are the pipelines' defaults.
 struct WallSlamOptions {
-  InitMethod init = InitMethod::Paper;
+  InitMethod init = InitMethod::Full;
   double large_variance = 100.0;     // m^2, for InitMethod::LargeVariance
   double gate_chi2 = 13.8;           // walls: 2-dof gate (99.9 %)
   double bearing_gate_chi2 = 10.8;   // endpoints: 1-dof gate (99.9 %)
   double rho_noise_floor = 0.01;     // m, added (as sigma) to each line's own covariance
-  double alpha_noise_floor = 0.002;  // rad
+  double alpha_noise_floor_deg = 0.11;
   double unseen_end_sigma = 1.0;     // m along the wall, for ends not seen as real
   bool use_endpoints = true;         // update with the bearings of real ends
   bool extend_walls = true;          // move a wall's open ends out to what was seen
@@ -41,7 +43,7 @@ struct WallSlamOptions {
   double lost_sigma = 5.0;           // m: position sigma beyond which the pose is "lost"
   double landmark_gate_chi2 = 13.8;
   double landmark_range_floor = 0.01;   // m
-  double landmark_bearing_floor = 0.002;// rad
+  double landmark_bearing_floor_deg = 0.11;
 };
 
 struct MapWall {
@@ -139,6 +141,7 @@ class WallSlam {
 
   std::unique_ptr<FilterBackend> backend_;
   WallSlamOptions options_;
+  double alpha_floor_, landmark_bearing_floor_;  // rad, from the options' degrees
   std::vector<MapWall> walls_;
   std::unordered_map<int, std::vector<int>> point_walls_;  // point id -> walls using it
   std::unordered_map<int, int> landmarks_;                 // sensor landmark id -> point id

@@ -1,0 +1,135 @@
+#pragma once
+// Parameters declared once. Each entry binds a parameter's name, unit and
+// doc string to a field of an options struct, whose default member
+// initialiser is the one default. The same table declares the parameters
+// in a plugin's spec (so validation, `wallslam plugins` and the README
+// tables show that default) and reads a node's validated Params back into
+// the struct, so the two can never disagree.
+//
+//   const core::ParamTable<MyOptions>& my_params() {
+//     static const auto table = core::ParamTable<MyOptions>()
+//         .add("gate_chi2", &MyOptions::gate_chi2, "", "Mahalanobis gate").min(0.1)
+//         .choice("init", &MyOptions::init, {{"full", Init::Full}, {"paper", Init::Paper}}, "...");
+//     return table;
+//   }
+//   spec: my_params().declare(s);    node: const MyOptions o = my_params().read(ctx.params());
+//
+// A field holds the value in the parameter's unit (a `_deg` field for a
+// parameter in degrees), so no conversion can round a default.
+
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "wallslam/plugin.hpp"
+
+namespace wallslam::core {
+
+template <class Options>
+class ParamTable {
+ public:
+  ParamTable& add(const std::string& name, double Options::*field, const std::string& unit, const std::string& doc) {
+    return bind(name, [=](PluginSpec& s, const Options& d) { return s.param(name, d.*field, unit, doc); },
+                [=](const Params& p, Options& o) { o.*field = p.get_double(name); });
+  }
+  ParamTable& add(const std::string& name, int Options::*field, const std::string& unit, const std::string& doc) {
+    return bind(name, [=](PluginSpec& s, const Options& d) { return s.param(name, d.*field, unit, doc); },
+                [=](const Params& p, Options& o) { o.*field = static_cast<int>(p.get_int(name)); });
+  }
+  ParamTable& add(const std::string& name, bool Options::*field, const std::string& unit, const std::string& doc) {
+    return bind(name, [=](PluginSpec& s, const Options& d) { return s.param(name, d.*field, unit, doc); },
+                [=](const Params& p, Options& o) { o.*field = p.get_bool(name); });
+  }
+  ParamTable& add(const std::string& name, std::string Options::*field, const std::string& unit,
+                  const std::string& doc) {
+    return bind(name, [=](PluginSpec& s, const Options& d) { return s.param(name, (d.*field).c_str(), unit, doc); },
+                [=](const Params& p, Options& o) { o.*field = p.get_string(name); });
+  }
+  ParamTable& add(const std::string& name, std::vector<double> Options::*field, const std::string& unit,
+                  const std::string& doc) {
+    return bind(name, [=](PluginSpec& s, const Options& d) { return s.param(name, d.*field, unit, doc); },
+                [=](const Params& p, Options& o) { o.*field = p.get_doubles(name); });
+  }
+  // A string parameter restricted to the names of an enumeration's values.
+  template <class Enum>
+  ParamTable& choice(const std::string& name, Enum Options::*field, std::vector<std::pair<std::string, Enum>> names,
+                     const std::string& doc) {
+    return bind(
+        name,
+        [=](PluginSpec& s, const Options& d) {
+          std::vector<std::string> choices;
+          for (const auto& n : names) choices.push_back(n.first);
+          return s.choice(name, name_of(names, d.*field, name), choices, doc);
+        },
+        [=](const Params& p, Options& o) {
+          const std::string& chosen = p.get_string(name);
+          for (const auto& n : names)
+            if (n.first == chosen) o.*field = n.second;
+        });
+  }
+
+  // Refine the entry just added.
+  ParamTable& min(double v) { return refine([=](ParamBuilder& b) { b.min(v); }); }
+  ParamTable& max(double v) { return refine([=](ParamBuilder& b) { b.max(v); }); }
+  ParamTable& range(double lo, double hi) { return refine([=](ParamBuilder& b) { b.range(lo, hi); }); }
+  ParamTable& size(std::size_t n) { return refine([=](ParamBuilder& b) { b.size(n); }); }
+
+  // Adds every parameter to `spec`, with the struct's defaults.
+  void declare(PluginSpec& spec) const {
+    const Options defaults{};
+    for (const Entry& e : entries_) {
+      ParamBuilder b = e.declare(spec, defaults);
+      for (const auto& r : e.refinements) r(b);
+    }
+  }
+
+  // The struct with every bound field set from validated parameters; fields
+  // the table does not bind keep `base`'s values.
+  Options read(const Params& params, Options base = {}) const {
+    for (const Entry& e : entries_) e.read(params, base);
+    return base;
+  }
+
+  std::vector<std::string> names() const {
+    std::vector<std::string> n;
+    for (const Entry& e : entries_) n.push_back(e.name);
+    return n;
+  }
+
+ private:
+  struct Entry {
+    std::string name;
+    std::function<ParamBuilder(PluginSpec&, const Options&)> declare;
+    std::function<void(const Params&, Options&)> read;
+    std::vector<std::function<void(ParamBuilder&)>> refinements;
+  };
+
+  template <class Declare, class Read>
+  ParamTable& bind(const std::string& name, Declare declare, Read read) {
+    for (const Entry& e : entries_)
+      if (e.name == name) throw std::logic_error("parameter table binds " + name + " twice");
+    entries_.push_back({name, std::move(declare), std::move(read), {}});
+    return *this;
+  }
+
+  ParamTable& refine(std::function<void(ParamBuilder&)> r) {
+    if (entries_.empty()) throw std::logic_error("parameter table: a refinement before any parameter");
+    entries_.back().refinements.push_back(std::move(r));
+    return *this;
+  }
+
+  template <class Enum>
+  static std::string name_of(const std::vector<std::pair<std::string, Enum>>& names, Enum value,
+                             const std::string& param) {
+    for (const auto& n : names)
+      if (n.second == value) return n.first;
+    throw std::logic_error("parameter " + param + ": the default has no name");
+  }
+
+  std::vector<Entry> entries_;
+};
+
+}  // namespace wallslam::core

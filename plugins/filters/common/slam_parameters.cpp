@@ -1,0 +1,82 @@
+#include "slam_parameters.hpp"
+
+namespace wallslam::filters {
+
+using O = WallSlamOptions;
+
+const core::ParamTable<WallSlamOptions>& wall_slam_params() {
+  static const auto table =
+      core::ParamTable<O>()
+          .choice("init_method", &O::init,
+                  {{"full", InitMethod::Full}, {"paper", InitMethod::Paper}, {"large_variance", InitMethod::LargeVariance}},
+                  "How new wall ends enter the state: full (correlated with everything through the pose), "
+                  "paper (scan-fit plus pose variance, pose correlation only), large_variance (consistent, forgets "
+                  "the first view)")
+          .add("large_variance", &O::large_variance, "m^2", "Variance of new points for init_method=large_variance")
+          .min(1e-6)
+          .add("gate_chi2", &O::gate_chi2, "", "Walls: Mahalanobis gate (2 dof; 13.8 = 99.9 %)")
+          .min(0.1)
+          .add("endpoint_gate_chi2", &O::bearing_gate_chi2, "", "Endpoint bearings: Mahalanobis gate (1 dof)")
+          .min(0.1)
+          .add("rho_noise_floor", &O::rho_noise_floor, "m", "Added (as a sigma) to each observed wall distance")
+          .min(0)
+          .add("alpha_noise_floor_deg", &O::alpha_noise_floor_deg, "deg",
+               "Added (as a sigma) to each observed wall angle and end bearing")
+          .min(0)
+          .add("unseen_end_sigma", &O::unseen_end_sigma, "m",
+               "Sigma along the wall of a new wall's ends that were not seen as real")
+          .min(0.01)
+          .add("use_endpoints", &O::use_endpoints, "", "Update with the bearings of real wall ends")
+          .add("extend_walls", &O::extend_walls, "", "Move a wall's open ends out to what was seen of it")
+          .add("min_new_wall_length", &O::min_new_wall_length, "m", "Shortest new wall added to the map")
+          .min(0)
+          .add("corner_reuse_distance", &O::corner_reuse_distance, "m",
+               "A new wall's corner joins an existing endpoint this close")
+          .min(0)
+          .add("association_overlap", &O::association_overlap, "m",
+               "An observed extent may lie this far beyond a map wall's ends")
+          .min(0)
+          .add("prior_range", &O::prior_range, "m", "Map walls within this distance go into the prior")
+          .min(0)
+          .add("lost_sigma", &O::lost_sigma, "m", "Position sigma beyond which the pose is reported lost")
+          .min(0)
+          .add("landmark_gate_chi2", &O::landmark_gate_chi2, "", "Landmarks without an id: Mahalanobis gate (2 dof)")
+          .min(0.1)
+          .add("landmark_range_floor", &O::landmark_range_floor, "m", "Smallest landmark range sigma")
+          .min(0)
+          .add("landmark_bearing_floor_deg", &O::landmark_bearing_floor_deg, "deg", "Smallest landmark bearing sigma")
+          .min(0);
+  return table;
+}
+
+const core::ParamTable<HeadingBiasOptions>& heading_bias_params() {
+  using H = HeadingBiasOptions;
+  static const auto table =
+      core::ParamTable<H>()
+          .add("heading_bias_time_constant", &H::time_constant, "s",
+               "Learn the dead reckoning's heading-rate bias from the map's heading corrections over about this "
+               "long, and take it off each motion (0: off)")
+          .min(0)
+          .add("heading_bias_max_deg_s", &H::max_rate_deg_s, "deg/s",
+               "Largest heading-rate bias learned (and per-scan correction used)")
+          .min(1e-6);
+  return table;
+}
+
+const core::ParamTable<SlamNodeOptions>& slam_node_params() {
+  using N = SlamNodeOptions;
+  static const auto table =
+      core::ParamTable<N>()
+          .add("initial_pose", &N::initial_pose, "m, m, rad", "Pose at the first scan")
+          .size(3)
+          .add("initial_sigma", &N::initial_sigma, "m, m, deg",
+               "Sigma of the initial pose (0: the map frame is the start pose)")
+          .size(3)
+          .add("trace_file", &N::trace_file, "",
+               "If set, every measurement update as CSV (t,kind,feature,nu0,nu1,nis,accepted; output folder)")
+          .add("map_every", &N::map_every, "scans", "Publish the map every this many scans (0: only at the end)")
+          .min(0);
+  return table;
+}
+
+}  // namespace wallslam::filters
