@@ -5,15 +5,19 @@
 #include <gtest/gtest.h>
 
 #include "heading_bias_observer.hpp"
+#include "wallslam/geometry/angles.hpp"
 
 namespace wallslam::filters {
+
+// The clamp: 0.02 deg/s (3.5e-4 rad/s), the pipelines' default.
+constexpr double kMaxRateDegS = 0.02;
 namespace {
 
 // A heading that drifts by the uncorrected bias each scan, pulled back by
 // a fraction `gain` of its error by the map; returns the observer after
 // `seconds`.
 HeadingBiasObserver run(double bias, double gain, double seconds, double odometry_weight = 0) {
-  HeadingBiasObserver obs({150.0, 3e-4});
+  HeadingBiasObserver obs({150.0, kMaxRateDegS});
   const double dt = 0.2;
   double error = 0;  // heading estimate minus truth
   for (double t = 0; t < seconds; t += dt) {
@@ -40,14 +44,14 @@ TEST(HeadingBias, OdometryTurnsTeachNothing) {
 }
 
 TEST(HeadingBias, OneLargeCorrectionMovesItLittle) {
-  HeadingBiasObserver obs({150.0, 3e-4});
+  HeadingBiasObserver obs({150.0, kMaxRateDegS});
   obs.observe(0.02, 0.2, 0);  // a loop closure turning the heading back by a degree
-  EXPECT_NEAR(std::abs(obs.bias()), 3e-4 * 0.2 / 150, 1e-15);
+  EXPECT_NEAR(std::abs(obs.bias()), geometry::deg2rad(kMaxRateDegS) * 0.2 / 150, 1e-15);
   EXPECT_DOUBLE_EQ(obs.corrected_turn(0.1, 0.2, 0), 0.1 - obs.bias() * 0.2);
 }
 
 TEST(HeadingBias, OffLeavesTheTurnAlone) {
-  HeadingBiasObserver obs({0.0, 3e-4});
+  HeadingBiasObserver obs({0.0, kMaxRateDegS});
   obs.observe(0.01, 0.2, 0);
   EXPECT_DOUBLE_EQ(obs.bias(), 0.0);
   EXPECT_DOUBLE_EQ(obs.corrected_turn(0.1, 0.2, 0), 0.1);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "fat_scan.hpp"
+
 namespace wallslam::explore {
 
 void EdgeTravel::add_params(core::PluginSpec& s) {
@@ -18,7 +20,7 @@ GapOptions EdgeTravel::gap_options(const core::Params& p) {
 
 EdgeTravel::Step EdgeTravel::step(const Pose2& pose) {
   std::vector<Vec2> obstacles_world;
-  for (const auto& p : node_.obstacles()) obstacles_world.push_back(pose.transform(p));
+  for (const auto& p : parts_.surroundings.obstacles()) obstacles_world.push_back(pose.transform(p));
   Step out;
   if (phase_ == Phase::Travel && should_stop(pose, obstacles_world)) {
     phase_ = Phase::Decide;
@@ -27,19 +29,19 @@ EdgeTravel::Step EdgeTravel::step(const Pose2& pose) {
   if (phase_ == Phase::Start || phase_ == Phase::Decide) {
     if (!turning_) {
       if (phase_ == Phase::Start) start_heading_ = pose.theta;
-      node_.start_turn(pose);
+      parts_.motion.start_turn(pose);
       turning_ = true;
-      node_.set_mode(phase_ == Phase::Start ? "start" : "decide");
+      parts_.set_mode(phase_ == Phase::Start ? "start" : "decide");
     }
-    if (!node_.full_turn_done(pose)) {
-      out.action = Action::turn(node_.turn_rate());
+    if (!parts_.motion.full_turn_done(pose)) {
+      out.action = Action::turn(parts_.motion.turn_rate());
       return out;
     }
     turning_ = false;
     out.deciding = true;
-    node_.record_decision(pose.position());
-    out.choices = make_choices(node_.fat_scans_around(), node_.fat_step(), pose.position(), pose.theta, reference(),
-                               node_.region(), node_.choice_options());
+    parts_.home.record_decision(pose.position());
+    out.choices = make_choices(parts_.surroundings.fat_scans_around(), parts_.surroundings.fat_step(), pose.position(), pose.theta, reference(),
+                               parts_.region, parts_.choices);
     out.action = Action::stop();
     phase_ = Phase::Chosen;
     return out;
@@ -56,16 +58,16 @@ void EdgeTravel::take(const Pose2& pose, const Choice& c) {
   edge_ = EdgeFrame(pose.position(), c.end);
   gaps_.reset();
   phase_ = Phase::Travel;
-  node_.set_mode("travel");
-  node_.forget_progress();
+  parts_.set_mode("travel");
+  parts_.motion.forget_progress();
 }
 
 bool EdgeTravel::should_stop(const Pose2& pose, const std::vector<Vec2>& obstacles_world) {
   const Vec2 here = pose.position();
   const Vec2 on_edge = edge_->to_edge(here);
-  if ((edge_->end() - here).norm() < node_.goal_radius()) return true;
-  if (on_edge.y() >= edge_->length() - node_.goal_radius()) return true;
-  if (node_.stalled(15, 1.0)) return true;
+  if ((edge_->end() - here).norm() < parts_.goal_radius) return true;
+  if (on_edge.y() >= edge_->length() - parts_.goal_radius) return true;
+  if (parts_.motion.stalled(15, 1.0)) return true;
   std::vector<Vec2> edge_points;
   edge_points.reserve(obstacles_world.size());
   for (const auto& p : obstacles_world) edge_points.push_back(edge_->to_edge(p));

@@ -10,14 +10,14 @@
 
 #include "choices.hpp"
 #include "edge_frame.hpp"
-#include "explore_node.hpp"
+#include "strategy.hpp"
 
 namespace wallslam::explore {
 
 class EdgeTravel {
  public:
   enum class Phase { Start, Travel, Decide, Chosen };
-  explicit EdgeTravel(ExploreNode& node, GapOptions gaps = {}) : node_(node), gaps_(gaps) {}
+  explicit EdgeTravel(ExplorerParts& parts, GapOptions gaps = {}) : parts_(parts), gaps_(gaps) {}
   // The gap-watching parameters of the strategies that travel edges.
   static void add_params(core::PluginSpec& spec);
   static GapOptions gap_options(const core::Params& params);
@@ -38,7 +38,7 @@ class EdgeTravel {
 
  private:
   bool should_stop(const Pose2& pose, const std::vector<Vec2>& obstacles_world);
-  ExploreNode& node_;
+  ExplorerParts& parts_;
   GapWatcher gaps_;
   Phase phase_ = Phase::Start;
   bool turning_ = false;

@@ -11,13 +11,13 @@
 
 namespace wallslam::explore {
 
-class FrontierExplorer : public ExploreNode {
+class FrontierExplorer : public Strategy {
  public:
   static core::PluginSpec spec() {
     core::PluginSpec s("frontier", core::PluginKind::Explore,
                        "Frontier exploration: an occupancy grid from the scans, frontiers between known-free and "
                        "unknown space, the nearest (or best-gain) one first; then drives home");
-    add_common_interface(s);
+    ExploreNode::add_common_interface(s);
     s.param("min_frontier", 8, "cells", "Smaller frontiers are ignored").min(1);
     s.choice("selection", "nearest", {"nearest", "gain"},
              "nearest: the closest frontier; gain: the largest per metre of travel");
@@ -26,9 +26,9 @@ class FrontierExplorer : public ExploreNode {
     return s;
   }
 
-  explicit FrontierExplorer(core::NodeContext& ctx)
-      : ExploreNode(ctx), search_(frontier_options(ctx.params(), planner_options())) {
-    const auto& p = ctx.params();
+  explicit FrontierExplorer(ExplorerParts& parts)
+      : parts_(parts), search_(frontier_options(parts.context.params(), parts.planner)) {
+    const auto& p = parts.context.params();
     gain_ = p.get_string("selection") == "gain";
     replan_period_ = p.get_double("replan_period");
     lookahead_ = p.get_double("lookahead");
@@ -44,21 +44,21 @@ class FrontierExplorer : public ExploreNode {
     // A full turn first, so that the grid knows all round.
     if (!started_) {
       if (!turning_) {
-        start_turn(pose);
+        parts_.motion.start_turn(pose);
         turning_ = true;
-        set_mode("start");
+        parts_.set_mode("start");
       }
-      if (!full_turn_done(pose)) return Action::turn(turn_rate());
+      if (!parts_.motion.full_turn_done(pose)) return Action::turn(parts_.motion.turn_rate());
       started_ = true;
     }
-    if (goal_ && stalled(20, 1.0)) {
+    if (goal_ && parts_.motion.stalled(20, 1.0)) {
       failed_.push_back(*goal_);
-      context().metrics().count("unreachable_frontiers");
+      parts_.context.metrics().count("unreachable_frontiers");
       goal_.reset();
-      forget_progress();
+      parts_.motion.forget_progress();
     }
-    const bool reached = goal_ && (*goal_ - pose.position()).norm() < goal_radius();
-    if (!goal_ || reached || (now() - planned_at_) * 1e-6 >= replan_period_) {
+    const bool reached = goal_ && (*goal_ - pose.position()).norm() < parts_.goal_radius;
+    if (!goal_ || reached || (parts_.motion.now() - planned_at_) * 1e-6 >= replan_period_) {
       if (!plan(pose)) return Action::finished();
     }
     return Action::drive(lookahead_point(pose));
@@ -66,8 +66,8 @@ class FrontierExplorer : public ExploreNode {
 
   // Picks the frontier to go to; false when none is left.
   bool plan(const Pose2& pose) {
-    planned_at_ = now();
-    const auto frontiers = search_.search(grid(), pose.position(), region());
+    planned_at_ = parts_.motion.now();
+    const auto frontiers = search_.search(grid(), pose.position(), parts_.region);
     const Frontier* best = nullptr;
     double best_score = -1;
     for (const auto& f : frontiers) {
@@ -84,12 +84,12 @@ class FrontierExplorer : public ExploreNode {
     }
     if (!goal_ || (*goal_ - best->goal_xy).norm() > 2 * grid().resolution()) {
       points_.push_back({best->goal_xy, static_cast<int>(frontiers.size()), 0});
-      record_decision(pose.position());
-      if (goal_) forget_progress();
+      parts_.home.record_decision(pose.position());
+      if (goal_) parts_.motion.forget_progress();
     }
     goal_ = best->goal_xy;
     path_ = search_.path_to(grid(), best->goal);
-    set_mode("to_frontier");
+    parts_.set_mode("to_frontier");
     return true;
   }
 
@@ -108,6 +108,9 @@ class FrontierExplorer : public ExploreNode {
 
   std::vector<DecisionPoint> decision_points() const override { return points_; }
 
+  const OccupancyGrid& grid() const { return parts_.surroundings.grid(); }
+
+  ExplorerParts& parts_;
   FrontierSearch search_;
   bool gain_ = false, started_ = false, turning_ = false;
   double replan_period_ = 2, lookahead_ = 3;
@@ -119,4 +122,4 @@ class FrontierExplorer : public ExploreNode {
 
 }  // namespace wallslam::explore
 
-WALLSLAM_PLUGIN(wallslam::explore::FrontierExplorer)
+WALLSLAM_PLUGIN(wallslam::explore::StrategyPlugin<wallslam::explore::FrontierExplorer>)

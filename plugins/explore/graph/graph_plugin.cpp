@@ -8,21 +8,23 @@
 
 namespace wallslam::explore {
 
-class GraphExplorer : public ExploreNode {
+class GraphExplorer : public Strategy {
  public:
   static core::PluginSpec spec() {
     core::PluginSpec s("graph", core::PluginKind::Explore,
                        "The paper's proposed explorer: decision points as nodes, driven edges as edges, open choices "
                        "per node; plans through the graph to the nearest open choice, then drives home");
-    add_common_interface(s);
+    ExploreNode::add_common_interface(s);
     EdgeTravel::add_params(s);
     s.param("merge_radius", 4.0, "m", "A decision this close to a known node is that node").min(0.5);
     s.param("known_radius", 6.0, "m", "A choice ending this close to a known node leads somewhere known").min(0);
     return s;
   }
 
-  explicit GraphExplorer(core::NodeContext& ctx)
-      : ExploreNode(ctx), travel_(*this, EdgeTravel::gap_options(ctx.params())), graph_(graph_options(ctx.params())) {}
+  explicit GraphExplorer(ExplorerParts& parts)
+      : parts_(parts),
+        travel_(parts, EdgeTravel::gap_options(parts.context.params())),
+        graph_(graph_options(parts.context.params())) {}
 
  private:
   static GraphOptions graph_options(const core::Params& p) {
@@ -47,9 +49,9 @@ class GraphExplorer : public ExploreNode {
     if (!target) return Action::finished();
     route_ = graph_.route(node_, *target);
     target_ = *target;
-    set_mode("to_open_choice");
-    forget_progress();
-    context().metrics().count("replans");
+    parts_.set_mode("to_open_choice");
+    parts_.motion.forget_progress();
+    parts_.context.metrics().count("replans");
     return follow_route(pose);
   }
 
@@ -62,14 +64,14 @@ class GraphExplorer : public ExploreNode {
         if (choices[i].open && choices[i].choice.turn == t) {
           graph_.take(node, i);
           travel_.take(pose, choices[i].choice);
-          context().metrics().count(std::string("turns.") + to_string(t));
+          parts_.context.metrics().count(std::string("turns.") + to_string(t));
           return true;
         }
     return false;
   }
 
   Action follow_route(const Pose2& pose) {
-    while (!route_.empty() && (graph_.node(route_.front()).at - pose.position()).norm() < goal_radius()) {
+    while (!route_.empty() && (graph_.node(route_.front()).at - pose.position()).norm() < parts_.goal_radius) {
       node_ = route_.front();
       route_.erase(route_.begin());
     }
@@ -77,37 +79,38 @@ class GraphExplorer : public ExploreNode {
       target_ = -1;
       return choose(pose);
     }
-    if (stalled(20, 1.0) && !detouring_) {
-      if (auto d = detour(pose, graph_.node(route_.front()).at)) {
+    if (parts_.motion.stalled(20, 1.0) && !detouring_) {
+      if (auto d = parts_.motion.detour(pose, graph_.node(route_.front()).at)) {
         detour_ = *d;
         detouring_ = true;
-        forget_progress();
-        context().metrics().count("detours");
+        parts_.motion.forget_progress();
+        parts_.context.metrics().count("detours");
       }
     }
     if (detouring_) {
-      if ((detour_ - pose.position()).norm() > goal_radius() && !stalled(20, 1.0)) return Action::drive(detour_);
+      if ((detour_ - pose.position()).norm() > parts_.goal_radius && !parts_.motion.stalled(20, 1.0)) return Action::drive(detour_);
       detouring_ = false;
-      forget_progress();
+      parts_.motion.forget_progress();
     }
-    if (stalled(40, 1.0)) {
+    if (parts_.motion.stalled(40, 1.0)) {
       // The way there is blocked now: give the target's choices up.
-      context().metrics().count("unreachable_targets");
+      parts_.context.metrics().count("unreachable_targets");
       const auto& choices = graph_.node(target_).choices;
       for (std::size_t i = 0; i < choices.size(); ++i) graph_.take(target_, i);
       route_.clear();
       target_ = -1;
-      forget_progress();
+      parts_.motion.forget_progress();
       return choose(pose);
     }
     return Action::drive(graph_.node(route_.front()).at);
   }
 
-  std::vector<Vec2> way_home(const Pose2& pose) const override {
-    if (node_ < 0 || graph_.nodes().empty()) return ExploreNode::way_home(pose);
+  std::optional<std::vector<Vec2>> way_home(const Pose2& /*pose*/) const override {
+    if (node_ < 0 || graph_.nodes().empty()) return std::nullopt;
     std::vector<Vec2> out;
     for (int n : graph_.route(node_, 0)) out.push_back(graph_.node(n).at);
-    return out.empty() ? ExploreNode::way_home(pose) : out;
+    if (out.empty()) return std::nullopt;
+    return out;
   }
 
   std::vector<DecisionPoint> decision_points() const override {
@@ -117,6 +120,7 @@ class GraphExplorer : public ExploreNode {
     return out;
   }
 
+  ExplorerParts& parts_;
   EdgeTravel travel_;
   ExploreGraph graph_;
   int node_ = -1;      // the node the robot was last at
@@ -128,4 +132,4 @@ class GraphExplorer : public ExploreNode {
 
 }  // namespace wallslam::explore
 
-WALLSLAM_PLUGIN(wallslam::explore::GraphExplorer)
+WALLSLAM_PLUGIN(wallslam::explore::StrategyPlugin<wallslam::explore::GraphExplorer>)

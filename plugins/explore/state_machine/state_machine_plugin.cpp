@@ -7,19 +7,21 @@
 
 namespace wallslam::explore {
 
-class StateMachineExplorer : public ExploreNode {
+class StateMachineExplorer : public Strategy {
  public:
   static core::PluginSpec spec() {
     core::PluginSpec s("state_machine", core::PluginKind::Explore,
                        "The paper's explorer: fat scans, edges with gap watching, full turns at decision points and "
                        "a 9-state stochastic decision machine favouring circuits of buildings");
-    add_common_interface(s);
+    ExploreNode::add_common_interface(s);
     EdgeTravel::add_params(s);
     return s;
   }
 
-  explicit StateMachineExplorer(core::NodeContext& ctx)
-      : ExploreNode(ctx), travel_(*this, EdgeTravel::gap_options(ctx.params())), machine_(ctx.seed()) {}
+  explicit StateMachineExplorer(ExplorerParts& parts)
+      : parts_(parts),
+        travel_(parts, EdgeTravel::gap_options(parts.context.params())),
+        machine_(parts.context.seed()) {}
 
  private:
   Action explore(const Pose2& pose) override {
@@ -30,13 +32,13 @@ class StateMachineExplorer : public ExploreNode {
     for (const auto& c : s.choices) available.push_back(c.turn);
     const int t = machine_.decide(available);
     if (t < 0) {
-      context().metrics().count("dead_ends");
+      parts_.context.metrics().count("dead_ends");
       return Action::finished();  // nowhere to go
     }
     for (const auto& c : s.choices)
       if (static_cast<int>(c.turn) == t) {
         travel_.take(pose, c);
-        context().metrics().count(std::string("turns.") + to_string(c.turn));
+        parts_.context.metrics().count(std::string("turns.") + to_string(c.turn));
         break;
       }
     return Action::drive(travel_.edge()->end());
@@ -45,6 +47,7 @@ class StateMachineExplorer : public ExploreNode {
   int decision_state() const override { return machine_.state(); }
   std::vector<DecisionPoint> decision_points() const override { return points_; }
 
+  ExplorerParts& parts_;
   EdgeTravel travel_;
   DecisionMachine machine_;
   std::vector<DecisionPoint> points_;
@@ -52,4 +55,4 @@ class StateMachineExplorer : public ExploreNode {
 
 }  // namespace wallslam::explore
 
-WALLSLAM_PLUGIN(wallslam::explore::StateMachineExplorer)
+WALLSLAM_PLUGIN(wallslam::explore::StrategyPlugin<wallslam::explore::StateMachineExplorer>)
