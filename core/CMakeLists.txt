@@ -32,3 +32,4 @@ install(FILES ${WALLSLAM_MESSAGES} DESTINATION "${CMAKE_INSTALL_DATADIR}/wallsla
 
 add_subdirectory(mrpt)
 add_subdirectory(canvas)
+add_subdirectory(carmen)

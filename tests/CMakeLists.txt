@@ -15,13 +15,10 @@ target_link_libraries(wallslam_test_support PUBLIC wallslam::core GTest::gtest)
 target_compile_definitions(wallslam_test_support PUBLIC ${TEST_DEFINITIONS})
 
 file(GLOB UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
-if(NOT TARGET wallslam_carmen)
-  list(FILTER UNIT_TESTS EXCLUDE REGEX "test_carmen_log")
-endif()
 add_executable(wallslam_unit_tests ${UNIT_TESTS})
 target_link_libraries(wallslam_unit_tests PRIVATE wallslam_test_support wallslam::mrpt wallslam::sim
   wallslam::dead_reckoning wallslam::walls wallslam::endpoints wallslam::ekf wallslam::cekf wallslam::explore
-  wallslam_decision_machine wallslam_explore_graph
+  wallslam_decision_machine wallslam_explore_graph wallslam::carmen
   GTest::gtest_main GTest::gmock yaml-cpp)
 add_dependencies(wallslam_unit_tests wallslam)
 gtest_discover_tests(wallslam_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

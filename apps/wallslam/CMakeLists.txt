@@ -1,7 +1,8 @@
 # The one CLI. It knows the kernel (pipelines, registry, evaluation), the
-# MRPT adapter (rawlogs) and the world library (maps against a survey);
+# MRPT and CARMEN adapters (rawlogs, CARMEN logs) and the world library
+# (maps against a survey);
 # every method it runs comes in through the plugins a pipeline names.
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(wallslam ${APP_SOURCES})
-target_link_libraries(wallslam PRIVATE wallslam::core wallslam::mrpt wallslam::world CLI11::CLI11)
+target_link_libraries(wallslam PRIVATE wallslam::core wallslam::mrpt wallslam::carmen wallslam::world CLI11::CLI11)
 install(TARGETS wallslam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   add(add_simulate_command);
   add(add_eval_command);
   add(add_batch_command);
+  add(add_import_carmen_command);
 
   try {
     app.parse(argc, argv);
