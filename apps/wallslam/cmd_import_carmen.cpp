@@ -11,10 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "carmen_timeline.hpp"
+#include "carmen_import.hpp"
 #include "commands.hpp"
-#include "odometry_noise.hpp"
-#include "wallslam/error.hpp"
 #include "wallslam/io/atomic_file.hpp"
 #include "wallslam/io/tum.hpp"
 #include "wallslam/mrpt/rawlog.hpp"
@@ -33,13 +31,6 @@ struct ImportOptions {
   std::optional<double> rate;
   std::optional<double> max_range;
 };
-
-// The odometry events perturbed as one chain, in event order.
-void perturb(std::vector<carmen::Event>& events, const carmen::OdometryNoise& noise, uint64_t seed) {
-  carmen::OdometryPerturber perturber(noise, seed);
-  for (auto& e : events)
-    if (auto* odo = std::get_if<msgs::odometry_t>(&e.message)) *odo = perturber.next(*odo);
-}
 
 void write_rawlog(const std::filesystem::path& file, const std::vector<carmen::Event>& events) {
   core::io::write_atomic(file, [&](const std::string& temp) {
@@ -64,23 +55,19 @@ void write_reference(const std::filesystem::path& file, const std::vector<carmen
   std::ostringstream out;
   for (const auto& r : carmen::reference_trajectory(events))
     out << core::io::format_tum_line(
-               core::io::StampedPose::from_euler(r.utime * 1e-6, r.pose.x, r.pose.y, 0, r.pose.theta, 0, 0))
-        << "\n";
+               core::io::StampedPose::from_euler(r.utime * 1e-6, r.pose.x, r.pose.y, 0, r.pose.theta, 0, 0));
   core::io::write_file_atomic(file, out.str());
 }
 
 int run_import(const ImportOptions& o) {
-  carmen::CarmenReadOptions read;
-  read.laser_height = o.laser_height;
-  read.max_range = o.max_range;
-  const carmen::OdometryNoise noise = carmen::parse_odometry_noise(o.noise);
-  carmen::CarmenLogReader reader(o.log, read);
-  carmen::TimelineOptions timing;
-  timing.rate_hz = o.rate;
-  carmen::Timeline timeline = carmen::build_timeline(reader, timing);
-  if (timeline.events.empty())
-    throw core::InputError(core::SourceLocation(o.log), "no odometry or laser record in the log");
-  if (noise.enabled) perturb(timeline.events, noise, o.seed);
+  carmen::ImportSettings settings;
+  settings.read.laser_height = o.laser_height;
+  settings.read.max_range = o.max_range;
+  settings.timing.rate_hz = o.rate;
+  settings.noise = carmen::parse_odometry_noise(o.noise);
+  settings.seed = o.seed;
+  const carmen::Timeline timeline = carmen::import_log(o.log, settings);
+  const carmen::RepairReport& report = timeline.report;
 
   const std::filesystem::path out(o.out);
   write_rawlog(out, timeline.events);
@@ -89,17 +76,17 @@ int run_import(const ImportOptions& o) {
   j["log"] = o.log;
   j["rawlog"] = o.out;
   j["laser_height_m"] = o.laser_height;
-  j["odometry_noise"] = carmen::to_string(noise);
+  j["odometry_noise"] = carmen::to_string(settings.noise);
   j["seed"] = o.seed;
-  j["repairs"] = timeline.report.to_json();
+  j["repairs"] = report.to_json();
   std::filesystem::path sidecar = out;
   sidecar.replace_extension(".import.json");
   core::io::write_file_atomic(sidecar, j.dump(2) + "\n");
-  std::cerr << timeline.report.summary() << "\n";
+  std::cerr << report.summary() << "\n";
   std::cerr << "import-carmen: wrote " << out.string() << (o.gt.empty() ? "" : " and " + o.gt) << "; repairs in "
             << sidecar.string() << "\n";
-  if (reader.truncated()) {
-    print_error(o.log + ": " + reader.truncation() + " (the records before it were imported)");
+  if (report.truncated) {
+    print_error(o.log + ": " + report.truncation + " (the records before it were imported)");
     return kExitFailure;
   }
   return kExitOk;

@@ -64,7 +64,7 @@ nlohmann::json RepairReport::to_json() const {
         {"stepped", stepped_times}}},
       {"odometry_repairs",
        {{"reset_odometry_dropped", reset_odometry_dropped}, {"superseded_odometry", superseded_odometry}}},
-      {"ranges", {{"no_return", no_return_ranges}, {"bad", bad_ranges}}},
+      {"ranges", {{"no_return", no_return_ranges}, {"bad", bad_ranges}, {"saturation_limit_m", saturation_limit}, {"saturated", saturated_ranges}}},
       {"reference",
        {{"scans_with_reference", scans_with_reference}, {"equal_to_odometry", reference_equals_odometry}}},
       {"truncated", truncated},
@@ -89,6 +89,11 @@ std::string RepairReport::summary() const {
   if (!odometry_fixes.empty()) s += "; " + odometry_fixes;
   if (!unknown_records.empty()) s += "; skipped " + listing(unknown_records);
   s += "; ranges: " + std::to_string(no_return_ranges) + " no return, " + std::to_string(bad_ranges) + " bad";
+  if (saturated_ranges > 0) {
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%.2f", saturation_limit);
+    s += ", " + std::to_string(saturated_ranges) + " at the laser's saturation (>= " + limit + " m, no return)";
+  }
   if (scans_with_reference > 0) {
     s += "; " + std::to_string(scans_with_reference) + " scans carry a reference pose";
     if (reference_equals_odometry > 0)

@@ -42,6 +42,8 @@ struct RepairReport {
 
   long no_return_ranges = 0;             // +inf
   long bad_ranges = 0;                   // NaN
+  double saturation_limit = 0;           // m: a saturation pile-up found (range_saturation.hpp); 0: none
+  long saturated_ranges = 0;             // readings at or above it, made no return
 
   int scans_with_reference = 0;
   int reference_equals_odometry = 0;     // scans whose reference pose is their odometry pose

@@ -14,6 +14,7 @@ struct DemoOptions {
   int scans = 4;
   bool on = true;
   std::string file = "x.csv";
+  std::string input = "in.log";
   std::vector<double> pose{1, 2, 3};
   Mode mode = Mode::Careful;
 };
@@ -26,6 +27,7 @@ const ParamTable<DemoOptions>& demo_params() {
                                 .range(1, 10)
                                 .add("on", &DemoOptions::on, "", "a switch")
                                 .add("file", &DemoOptions::file, "", "a name")
+                                .path("input", &DemoOptions::input, "an input file")
                                 .add("pose", &DemoOptions::pose, "m", "a list")
                                 .size(3)
                                 .choice("mode", &DemoOptions::mode, {{"fast", Mode::Fast}, {"careful", Mode::Careful}},
@@ -38,26 +40,28 @@ const ParamTable<DemoOptions>& demo_params() {
 TEST(ParamTable, DeclaresTheStructsDefaultsWithUnitsAndLimits) {
   PluginSpec s("demo", PluginKind::Filter, "demo");
   demo_params().declare(s);
-  ASSERT_EQ(s.param_names(), (std::vector<std::string>{"gate", "scans", "on", "file", "pose", "mode"}));
+  ASSERT_EQ(s.param_names(), (std::vector<std::string>{"gate", "scans", "on", "file", "input", "pose", "mode"}));
   EXPECT_EQ(std::get<double>(s.find_param("gate")->default_value), 13.8);
   EXPECT_EQ(*s.find_param("gate")->min, 0.5);
   EXPECT_EQ(std::get<long long>(s.find_param("scans")->default_value), 4);
   EXPECT_EQ(*s.find_param("scans")->max, 10);
   EXPECT_EQ(s.find_param("scans")->unit, "scans");
   EXPECT_EQ(std::get<std::string>(s.find_param("file")->default_value), "x.csv");
+  EXPECT_EQ(s.find_param("input")->type, ParamType::Path);
   EXPECT_EQ(*s.find_param("pose")->list_size, 3u);
   EXPECT_EQ(std::get<std::string>(s.find_param("mode")->default_value), "careful");
   EXPECT_EQ(s.find_param("mode")->choices, (std::vector<std::string>{"fast", "careful"}));
 }
 
 TEST(ParamTable, ReadsEveryBoundFieldBack) {
-  Params p({{"gate", 2.5}, {"scans", 7LL}, {"on", false}, {"file", std::string("y.csv")},
+  Params p({{"gate", 2.5}, {"scans", 7LL}, {"on", false}, {"file", std::string("y.csv")}, {"input", std::string("b.log")},
             {"pose", std::vector<double>{4, 5, 6}}, {"mode", std::string("fast")}});
   const DemoOptions o = demo_params().read(p);
   EXPECT_EQ(o.gate, 2.5);
   EXPECT_EQ(o.scans, 7);
   EXPECT_FALSE(o.on);
   EXPECT_EQ(o.file, "y.csv");
+  EXPECT_EQ(o.input, "b.log");
   EXPECT_EQ(o.pose, (std::vector<double>{4, 5, 6}));
   EXPECT_EQ(o.mode, Mode::Fast);
 }

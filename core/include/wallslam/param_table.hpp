@@ -48,6 +48,11 @@ class ParamTable {
     return bind(name, [=](PluginSpec& s, const Options& d) { return s.param(name, (d.*field).c_str(), unit, doc); },
                 [=](const Params& p, Options& o) { o.*field = p.get_string(name); });
   }
+  // A string naming an input file (resolved like PluginSpec::path).
+  ParamTable& path(const std::string& name, std::string Options::*field, const std::string& doc) {
+    return bind(name, [=](PluginSpec& s, const Options& d) { return s.path(name, d.*field, doc); },
+                [=](const Params& p, Options& o) { o.*field = p.get_string(name); });
+  }
   ParamTable& add(const std::string& name, std::vector<double> Options::*field, const std::string& unit,
                   const std::string& doc) {
     return bind(name, [=](PluginSpec& s, const Options& d) { return s.param(name, d.*field, unit, doc); },

@@ -1,0 +1,1 @@
+add_wallslam_plugin(carmen_player SOURCES carmen_player.cpp LIBRARIES wallslam::carmen)

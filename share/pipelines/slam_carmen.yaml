@@ -1,0 +1,48 @@
+# Wall SLAM on a CARMEN (or DP-SLAM) log played directly: the log read and
+# repaired as `wallslam import-carmen` does, then the chain of
+# slam_rawlog.yaml; a corrected log's reference poses become ground_truth.tum.
+#   wallslam run share/pipelines/slam_carmen.yaml --var LOG=aces-corrected.log.gz --var NOISE=standard --var NOISE_SEED=1
+#   wallslam eval --est out/slam_carmen/slam.tum --gt out/slam_carmen/ground_truth.tum --align se2
+transport: memq://
+output_dir: ${OUT|out/slam_carmen}
+nodes:
+  - name: source
+    plugin: carmen_player
+    params:
+      file: "${LOG}"
+      odometry_noise: ${NOISE|none}
+      noise_seed: ${NOISE_SEED|1}
+      laser_height: ${LASER_HEIGHT|0.4}
+    publishes: { scan: SCAN, odometry: ODOM, ground_truth: GROUND_TRUTH }
+  - name: dead_reckoning
+    plugin: odometry_inertial
+    # The odometry noise of a wheeled base without an inertial unit, as in
+    # slam_rawlog.yaml.
+    params:
+      odometry_per_m: ${HEADING_VAR_PER_M|4.0e-4}
+      turn_straight: ${TURN_VAR|1.0e-3}
+      turn_sharp: ${TURN_VAR_SHARP|1.0e-2}
+      distance_per_m: ${DISTANCE_VAR_PER_M|2.0e-3}
+      lateral_per_m: ${LATERAL_VAR_PER_M|2.0e-3}
+    subscribes: { odometry: ODOM, scan: SCAN }
+    publishes: { motion: MOTION, pose: DR_POSE }
+  - name: walls
+    plugin: hough_walls
+    subscribes: { scan: SCAN, motion: MOTION, prior: PRIOR }
+    publishes: { walls: WALL_LINES }
+  - name: endpoints
+    plugin: wall_endpoints
+    subscribes: { scan: SCAN, walls_in: WALL_LINES }
+    publishes: { walls: WALL_OBS }
+  - name: slam
+    plugin: ${FILTER|cekf}
+    subscribes: { motion: MOTION, walls: WALL_OBS }
+    publishes: { prior: PRIOR, pose: POSE, map: MAP }
+  - name: trajectory
+    plugin: trajectory_writer
+    params: { pose_file: slam.tum, covariance_file: slam_cov.csv }
+    subscribes: { pose: POSE, odometry: ODOM, ground_truth: GROUND_TRUTH }
+  - name: map
+    plugin: map_writer
+    params: { px_per_m: 10 }
+    subscribes: { map: MAP, pose: POSE, scan: SCAN }
