@@ -29,6 +29,7 @@ struct RunArgs {
   bool progress = false;
   bool bench = false;
   bool check = false;
+  bool strict = false;
   double peer_timeout = 30;
 };
 
@@ -71,6 +72,7 @@ int run(const RunArgs& a) {
   options.timing_in_metrics = !a.no_timing;
   options.progress = a.progress;
   options.peer_timeout_s = a.peer_timeout;
+  options.strict = a.strict;
   core::NodeMetrics::set_quiet(a.quiet);
   core::install_interrupt_handlers();
 
@@ -84,8 +86,11 @@ int run(const RunArgs& a) {
     std::cerr << "wallslam: " << (report.interrupted ? "interrupted; " : "") << report.source_steps
               << " source steps, " << report.total_faults << " faults; outputs in "
               << report.output_dir.string() << "/\n";
+    std::cerr << "wallslam: " << report.fault_summary << "\n";
   }
-  return report.interrupted ? kExitInterrupted : kExitOk;
+  for (const auto& f : report.failures) print_error(f);
+  if (report.interrupted) return kExitInterrupted;
+  return report.failures.empty() ? kExitOk : kExitFailure;
 }
 
 }  // namespace
@@ -105,6 +110,7 @@ CommandFn add_run_command(CLI::App& app) {
   cmd->add_flag("--progress", args->progress, "Show progress on stderr");
   cmd->add_flag("--bench", args->bench, "Print wall time and real-time factor");
   cmd->add_flag("--check", args->check, "Only load and validate the pipeline");
+  cmd->add_flag("--strict", args->strict, "Any fault fails the run (non-zero exit; outputs still written)");
   return [args] { return run(*args); };
 }
 

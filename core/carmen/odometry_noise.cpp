@@ -79,7 +79,7 @@ OdometryNoise parse_odometry_noise(std::string_view spec) {
 std::string to_string(const OdometryNoise& noise) {
   if (!noise.enabled) return "none";
   char text[160];
-  std::snprintf(text, sizeof text, "d=%.17g,l=%.17g,theta=%.17g,theta_per_m=%.17g", noise.d, noise.l, noise.theta,
+  std::snprintf(text, sizeof text, "d=%.6g,l=%.6g,theta=%.6g,theta_per_m=%.6g", noise.d, noise.l, noise.theta,
                 noise.theta_per_m);
   return text;
 }

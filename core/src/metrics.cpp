@@ -32,6 +32,35 @@ void NodeMetrics::fault(const std::string& kind, const std::string& message) {
   }
 }
 
+void NodeMetrics::dropped(const std::string& kind, const std::string& port, const std::string& message) {
+  Drop& d = drops_[kind];
+  if (d.count++ == 0) {
+    d.port = port;
+    d.message = message;
+  }
+  fault(kind, message);
+}
+
+int64_t NodeMetrics::received_count(const std::string& port) const {
+  auto it = received_.find(port);
+  return it == received_.end() ? 0 : it->second;
+}
+
+std::optional<std::string> NodeMetrics::dominant_drop() const {
+  for (const auto& [kind, d] : drops_) {
+    const int64_t in = std::max(received_count(d.port), d.count);
+    if (d.count >= kDropFloor && 5 * d.count >= 4 * in)
+      return "node '" + node_ + "' dropped " + std::to_string(d.count) + " of " + std::to_string(in) + " '" + d.port +
+             "' messages: " + d.message + " (" + kind + ")";
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> NodeMetrics::failure() const {
+  if (failure_) return "node '" + node_ + "': " + *failure_;
+  return dominant_drop();
+}
+
 double NodeMetrics::total_stage_seconds() const {
   return std::accumulate(stage_seconds_.begin(), stage_seconds_.end(), 0.0);
 }
@@ -44,6 +73,8 @@ nlohmann::ordered_json NodeMetrics::to_json() const {
   for (const auto& [k, v] : values_) j["values"][k] = v;
   j["faults"] = nlohmann::ordered_json::object();
   for (const auto& [k, v] : faults_) j["faults"][k] = v;
+  j["received"] = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : received_) j["received"][k] = v;
   return j;
 }
 

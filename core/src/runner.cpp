@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <fstream>
@@ -223,6 +224,30 @@ void print_progress(int64_t first, int64_t now, uint64_t steps, Clock::time_poin
             << "x real time   " << std::flush;
 }
 
+// "faults: none", or "faults: 12 (slam.walls_unmatched 10, dead_reckoning.extrapolated 2)".
+std::string summarize_faults(const std::vector<Instance>& nodes) {
+  std::vector<std::pair<int64_t, std::string>> all;
+  int64_t total = 0;
+  for (const auto& i : nodes)
+    for (const auto& [kind, n] : i.metrics->fault_counts()) {
+      all.emplace_back(n, i.plan->name + "." + kind);
+      total += n;
+    }
+  if (all.empty()) return "faults: none";
+  std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<std::string> parts;
+  for (const auto& [n, name] : all) parts.push_back(name + " " + std::to_string(n));
+  return "faults: " + std::to_string(total) + " (" + join(parts, ", ") + ")";
+}
+
+std::vector<std::string> run_failures(const std::vector<Instance>& nodes, const RunReport& report, bool strict) {
+  std::vector<std::string> failures;
+  for (const auto& i : nodes)
+    if (auto f = i.metrics->failure()) failures.push_back(*f);
+  if (strict && report.total_faults > 0) failures.push_back("--strict: " + report.fault_summary);
+  return failures;
+}
+
 void write_metrics(const fs::path& file, const PipelinePlan& plan, const std::vector<Instance>& nodes,
                    const RunReport& report, bool with_timing, const std::string& error) {
   nlohmann::ordered_json j;
@@ -237,6 +262,7 @@ void write_metrics(const fs::path& file, const PipelinePlan& plan, const std::ve
   for (const auto& i : nodes)
     for (const auto& [kind, n] : i.metrics->fault_counts()) faults[i.plan->name + "." + kind] = n;
   j["faults"] = faults;
+  j["failures"] = report.failures;
   nlohmann::ordered_json per_node = nlohmann::ordered_json::object();
   for (const auto& i : nodes) {
     nlohmann::ordered_json n = i.metrics->to_json();
@@ -343,6 +369,8 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
   report.processing_real_time_factor = duration / std::max(1e-9, report.wall_seconds - report.source_seconds);
   for (const auto& i : nodes)
     for (const auto& [kind, n] : i.metrics->fault_counts()) report.total_faults += n;
+  report.fault_summary = summarize_faults(nodes);
+  report.failures = run_failures(nodes, report, options.strict);
   if (options.write_metrics) {
     // Each process of a split run writes its own file.
     std::vector<std::string> names(options.only.begin(), options.only.end());

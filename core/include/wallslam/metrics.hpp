@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,20 @@ class NodeMetrics {
   // faults.<kind>, and warned about on stderr the first times it happens.
   void fault(const std::string& kind, const std::string& message);
   int64_t faults(const std::string& kind) const;
+  // A fault that discarded a message of input `port`. A node that drops at
+  // least 80 % (and at least kDropFloor) of a port's messages for one reason
+  // has lost that input: the run fails with dominant_drop() as its reason.
+  // (Sensor faults that cost a fraction of the input stay faults.)
+  void dropped(const std::string& kind, const std::string& port, const std::string& message);
+  void received(const std::string& port) { ++received_[port]; }
+  int64_t received_count(const std::string& port) const;
+  static constexpr int64_t kDropFloor = 10;
+  std::optional<std::string> dominant_drop() const;
+  // The node's output is meaningless (say, a SLAM that never saw a wall is
+  // dead reckoning): the run fails with this reason, outputs still written.
+  void failed(const std::string& reason) { failure_ = reason; }
+  // Why the run must fail because of this node: failed(), else a dominant drop.
+  std::optional<std::string> failure() const;
   const std::map<std::string, int64_t>& fault_counts() const { return faults_; }
 
   void add_stage_time(double seconds) { stage_seconds_.push_back(static_cast<float>(seconds)); }
@@ -43,6 +58,13 @@ class NodeMetrics {
   std::map<std::string, int64_t> counters_;
   std::map<std::string, double> values_;
   std::map<std::string, int64_t> faults_;
+  std::map<std::string, int64_t> received_;  // per input port
+  struct Drop {
+    std::string port, message;  // the first message says what was dropped and why
+    int64_t count = 0;
+  };
+  std::map<std::string, Drop> drops_;  // per fault kind
+  std::optional<std::string> failure_;
   std::vector<float> stage_seconds_;
 };
 

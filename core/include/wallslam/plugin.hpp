@@ -140,6 +140,12 @@ class NodeContext {
   bool publishes(const std::string& port) const;
   bool subscribes(const std::string& port) const;
 
+  // Delivers what has been published so far, and what that sets off,
+  // before the node goes on. For a node that publishes several messages in
+  // one call whose answers must come back in between — in finish(), say,
+  // where the runner delivers only after the call. Never from a handler.
+  void settle() { bus_.drain(); }
+
   template <class Msg>
   Publisher<Msg> publisher(const std::string& port) {
     check_port(port, Msg::getHash(), /*publish=*/true);
@@ -159,11 +165,12 @@ class NodeContext {
     auto fn = std::function<void(const Msg&)>(std::forward<Handler>(handler));
     NodeMetrics* metrics = &metrics_;
     std::string channel = it->second;
-    bus_.subscribe(channel, [fn, metrics, channel](const uint8_t* data, std::size_t size) {
+    bus_.subscribe(channel, [fn, metrics, channel, port](const uint8_t* data, std::size_t size) {
+      metrics->received(port);
       Msg msg;
       if (msg.decode(data, 0, static_cast<int>(size)) < 0) {
-        metrics->fault("bad_message", "channel " + channel + " carried a message that is not " +
-                                          std::string(Msg::getTypeName()));
+        metrics->dropped("bad_message", port,
+                         "channel " + channel + " carried a message that is not " + std::string(Msg::getTypeName()));
         return;
       }
       ScopedStageTimer timer(*metrics);

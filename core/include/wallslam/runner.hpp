@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "wallslam/pipeline.hpp"
 
@@ -33,6 +34,7 @@ struct RunOptions {
   bool timing_in_metrics = true;       // false: metrics.json is reproducible byte for byte
   double peer_timeout_s = 30;          // split runs: how long to wait for peers
   bool progress = false;               // print progress to stderr
+  bool strict = false;                 // any fault fails the run
 };
 
 struct RunReport {
@@ -49,6 +51,11 @@ struct RunReport {
   uint64_t source_steps = 0;
   bool interrupted = false;
   int64_t total_faults = 0;
+  // Why the run's outputs cannot be trusted (a node lost most of an input,
+  // a node's own verdict, or any fault under --strict); empty: none.
+  std::vector<std::string> failures;
+  // One line: every fault kind with its count, most frequent first.
+  std::string fault_summary;
 };
 
 // Set by SIGINT/SIGTERM; the runner stops stepping sources and finishes.

@@ -100,6 +100,8 @@ class HoughWalls : public Node {
   }
 
   void finish() override {
+    // A run that never saw a wall: whatever uses these walls is dead reckoning.
+    if (walls_ == 0 && processed_ >= kLongStretch) ctx_.metrics().failed(no_walls_reason(last_laser_height_));
     // Motions still waiting for a prior that will not come.
     while (!motions_.empty()) {
       process(motions_.begin()->second, nullptr);
@@ -157,7 +159,7 @@ class HoughWalls : public Node {
     if (check_scan(scan)) {
       const ScanPoints points = ScanPoints::from_scan(scan, m.pitch, m.roll);
       if (points.valid_count == 0)
-        ctx_.metrics().fault("empty_scan", "scan " + std::to_string(scan.seq) + " has no valid beam");
+        ctx_.metrics().dropped("empty_scan", "scan", "scan " + std::to_string(scan.seq) + " has no valid beam");
       else if (points.invalid_count > 0)
         ctx_.metrics().count("invalid_beams", points.invalid_count);
       const Vec2 offset = geometry::mount_horizontal_offset(
@@ -168,6 +170,8 @@ class HoughWalls : public Node {
         out.walls.push_back(to_message(f));
         offered_ += f.new_wall;
       }
+      watch_for_walls(points, static_cast<int>(out.walls.size()));
+      last_laser_height_ = points.laser_height;
     }
     out.nwalls = static_cast<int32_t>(out.walls.size());
     walls_ += out.nwalls;
@@ -178,11 +182,11 @@ class HoughWalls : public Node {
   // the tracking (beam indices no longer mean the same).
   bool check_scan(const msgs::laser_scan_t& scan) {
     if (scan.nranges == 0) {
-      ctx_.metrics().fault("zero_beams", "scan " + std::to_string(scan.seq) + " has no beams");
+      ctx_.metrics().dropped("zero_beams", "scan", "scan " + std::to_string(scan.seq) + " has no beams");
       return false;
     }
     if (!(scan.angle_increment > 0) || !std::isfinite(scan.angle_min)) {
-      ctx_.metrics().fault("bad_scan_geometry", "scan " + std::to_string(scan.seq) + " has no usable angles");
+      ctx_.metrics().dropped("bad_scan_geometry", "scan", "scan " + std::to_string(scan.seq) + " has no usable angles");
       return false;
     }
     if (beams_ && scan.nranges != beams_) {
@@ -203,6 +207,50 @@ class HoughWalls : public Node {
   std::deque<msgs::laser_scan_t> scans_;
   std::map<int64_t, msgs::motion_t> motions_;
   int beams_ = 0;
+  // Scans in a row without a wall, and how many of their returns lay at
+  // the ground under the laser: why a long stretch without walls happened.
+  struct WalllessStretch {
+    int64_t scans = 0, points = 0, ground = 0;
+    bool reported = false;
+  };
+  static constexpr int64_t kLongStretch = 50;  // scans
+
+  void watch_for_walls(const ScanPoints& points, int walls) {
+    if (walls > 0) {
+      stretch_ = {};
+      return;
+    }
+    const double ground = -(points.laser_height - extractor_->options().ground_margin);
+    for (const ScanPoint& p : points.beams)
+      if (p.valid) {
+        ++stretch_.points;
+        stretch_.ground += p.height < ground;
+      }
+    if (++stretch_.scans >= kLongStretch && !stretch_.reported) {
+      stretch_.reported = true;
+      ctx_.metrics().fault("no_walls", no_walls_reason(points.laser_height));
+    }
+  }
+
+  std::string no_walls_reason(double laser_height) const {
+    char text[300];
+    const double share = stretch_.points > 0 ? static_cast<double>(stretch_.ground) / stretch_.points : 0;
+    if (share >= 0.8)
+      std::snprintf(text, sizeof text,
+                    "laser height %.2f m: every line is taken for ground (%.0f %% of the returns of %lld scans lie "
+                    "at or below the ground under the laser); give the laser's mounting height (the robot profile, "
+                    "or import-carmen --laser-height)",
+                    laser_height, 100 * share, static_cast<long long>(stretch_.scans));
+    else
+      std::snprintf(text, sizeof text,
+                    "no wall in %lld scans in a row: no line in them passed the new-wall tests (length, points, "
+                    "straightness, density)",
+                    static_cast<long long>(stretch_.scans));
+    return text;
+  }
+
+  WalllessStretch stretch_;
+  double last_laser_height_ = 0;
   int64_t processed_ = 0, walls_ = 0, offered_ = 0;
 };
 

@@ -65,7 +65,7 @@ class WallEndpoints : public Node {
       stats_.free_ends += s.free_ends;
       stats_.open_ends += s.open_ends;
     } else if (w.nwalls > 0) {
-      ctx_.metrics().fault("scan_missing", "no scan for the walls at " + std::to_string(w.utime) +
+      ctx_.metrics().dropped("scan_missing", "walls_in", "no scan for the walls at " + std::to_string(w.utime) +
                                                " us; ends left open");
     }
     pub_.publish(w);

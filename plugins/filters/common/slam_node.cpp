@@ -65,7 +65,7 @@ void SlamNode::write_trace(const UpdateRecord& r) {
 
 void SlamNode::on_motion(const msgs::motion_t& m) {
   if (started_ && m.utime <= motion_utime_) {
-    ctx_.metrics().fault("motion_out_of_order", "motion not newer than the last; dropped");
+    ctx_.metrics().dropped("motion_out_of_order", "motion", "motion not newer than the last; dropped");
     return;
   }
   if (pending_pose_ >= 0) {
@@ -112,7 +112,7 @@ void SlamNode::learn_heading_bias() {
 
 void SlamNode::on_walls(const msgs::wall_observations_t& w) {
   if (w.utime != pending_pose_) {
-    ctx_.metrics().fault("walls_unmatched", "walls at " + std::to_string(w.utime) +
+    ctx_.metrics().dropped("walls_unmatched", "walls", "walls at " + std::to_string(w.utime) +
                                                  " us do not belong to the scan being processed; dropped");
     return;
   }

@@ -106,8 +106,14 @@ class OdometryInertial : public Node {
   }
 
   void finish() override {
-    // Scans still waiting are processed with what there is.
-    while (!pending_.empty()) process(pending_.front(), true);
+    // Scans still waiting are processed with what there is: nothing newer
+    // will come, so a scan the data cover is not extrapolated. Each scan's
+    // motion is answered (prior, walls, update) before the next goes out.
+    while (!pending_.empty()) {
+      const int64_t t = pending_.front();
+      process(t, !covered_at_end(t));
+      ctx_.settle();
+    }
     auto& m = ctx_.metrics();
     m.count("scans", scans_);
     m.count("extrapolated", extrapolated_);
@@ -125,7 +131,7 @@ class OdometryInertial : public Node {
   void on_odometry(const msgs::odometry_t& m) {
     const int64_t previous = odometry_.empty() ? 0 : odometry_.newest_utime();
     if (!odometry_.add(m.utime, {m.x, m.y, m.theta})) {
-      ctx_.metrics().fault("odometry_out_of_order", "odometry reading not newer than the last; dropped");
+      ctx_.metrics().dropped("odometry_out_of_order", "odometry", "odometry reading not newer than the last; dropped");
       return;
     }
     if (previous > 0) {
@@ -139,7 +145,7 @@ class OdometryInertial : public Node {
 
   void on_imu(const msgs::imu_t& m) {
     if (last_imu_ && m.utime <= last_imu_) {
-      ctx_.metrics().fault("imu_out_of_order", "IMU sample not newer than the last; dropped");
+      ctx_.metrics().dropped("imu_out_of_order", "imu", "IMU sample not newer than the last; dropped");
       return;
     }
     if (last_imu_ && m.utime - last_imu_ > imu_timeout_us_) {
@@ -157,7 +163,7 @@ class OdometryInertial : public Node {
   void on_update_time(int64_t utime) {
     const int64_t latest = pending_.empty() ? last_scan_ : std::max(last_scan_, pending_.back());
     if (have_scan_ && utime <= latest) {
-      ctx_.metrics().fault("scan_out_of_order", "scan not newer than the last; dropped");
+      ctx_.metrics().dropped("scan_out_of_order", "scan", "scan not newer than the last; dropped");
       return;
     }
     pending_.push_back(utime);
@@ -166,6 +172,14 @@ class OdometryInertial : public Node {
   }
 
   bool imu_seen() const { return last_imu_ != 0; }
+
+  // At the end of the data: the odometry reaches the scan, and so does the
+  // IMU if there is one (a log without one is not waited for any more).
+  bool covered_at_end(int64_t t) const {
+    if (odometry_.empty() || odometry_.newest_utime() < t) return false;
+    if (!imu_wired_ || mode_ == "odometry_only" || !imu_seen()) return true;
+    return !integrator_.empty() && integrator_.newest_utime() >= t;
+  }
 
   bool imu_covers(int64_t t) const {
     if (!imu_wired_ || mode_ == "odometry_only") return true;

@@ -1,0 +1,189 @@
+// Real logs in: CARMEN logs imported and played, MRPT's own apps reading
+// what we write, and runs whose output would be meaningless failing loudly.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "test_support.hpp"
+#include "wallslam/mrpt/rawlog.hpp"
+
+using namespace wallslam;
+using namespace wallslam::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* const kCarmenLogs[] = {"aces", "csail", "edmonton", "freiburg-101", "orebro"};
+
+fs::path carmen_log(const std::string& name) { return datasets_dir() / "carmen" / (name + "-corrected.log.gz"); }
+
+nlohmann::json read_json(const fs::path& file) { return nlohmann::json::parse(read_file(file)); }
+
+int count_lines(const fs::path& file) {
+  std::ifstream in(file);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) n += !line.empty();
+  return n;
+}
+
+// Scans and odometry readings in a rawlog, read back by our MRPT adapter.
+std::pair<int, int> rawlog_contents(const fs::path& file) {
+  mrpt_io::RawlogReader reader(file);
+  mrpt_io::RawlogObservation o;
+  int scans = 0, odometry = 0;
+  while (reader.next(o)) {
+    scans += std::holds_alternative<core::msgs::laser_scan_t>(o.data);
+    odometry += std::holds_alternative<core::msgs::odometry_t>(o.data);
+  }
+  return {scans, odometry};
+}
+
+// A robot driving along a wall 3 m to its left, 0.1 m per scan; scans
+// [first_nan, first_nan + nan_scans) have no valid beam; every
+// observation at one time when `one_time`.
+void write_wall_drive(const fs::path& file, int scans, int first_nan, int nan_scans, bool one_time) {
+  mrpt_io::RawlogWriter w(file);
+  int64_t t = 1577836800000000;
+  for (int k = 0; k < scans; ++k) {
+    if (!one_time) t += 200000;
+    core::msgs::odometry_t odo{};
+    odo.utime = t;
+    odo.x = 0.1 * k;
+    w.write(odo);
+    core::msgs::laser_scan_t s{};
+    s.utime = t;
+    s.angle_min = -1.5707963f;
+    s.angle_increment = 0.0174533f;
+    s.range_max = 30;
+    s.sensor_pose[2] = 0.4;
+    for (int i = 0; i < 181; ++i) {
+      const double a = s.angle_min + i * s.angle_increment;
+      const bool sees_wall = a > 0.35 && a < 2.8;
+      s.ranges.push_back(sees_wall ? static_cast<float>(3.0 / std::sin(a)) : INFINITY);
+    }
+    if (k >= first_nan && k < first_nan + nan_scans) s.ranges.assign(181, NAN);
+    s.nranges = 181;
+    w.write(s);
+  }
+}
+
+}  // namespace
+
+TEST(RealLogs, EverySharedCarmenLogImportsWithItsRepairsReported) {
+  if (!fs::exists(datasets_dir() / "carmen")) GTEST_SKIP() << "no shared datasets folder next to the project";
+  TempDir dir("import_carmen");
+  for (const std::string name : kCarmenLogs) {
+    SCOPED_TRACE(name);
+    const fs::path out = dir / (name + ".rawlog"), gt = dir / (name + ".gt.tum");
+    const auto r = run_cli({"import-carmen", carmen_log(name).string(), "-o", out.string(), "--gt", gt.string(),
+                            "--odometry-noise", "standard", "--seed", "3"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("times:"), std::string::npos) << r.err;  // the repair report, on stderr
+    const auto report = read_json(dir / (name + ".import.json"));
+    const int scans = report["repairs"]["counts"]["scans"].get<int>();
+    EXPECT_GT(scans, 200);
+    const auto [rawlog_scans, rawlog_odometry] = rawlog_contents(out);
+    EXPECT_EQ(rawlog_scans, scans);
+    EXPECT_GE(rawlog_odometry, scans);  // an odometry reading at every scan at least
+    EXPECT_EQ(count_lines(gt), scans);  // corrected logs: a reference pose per scan
+  }
+}
+
+TEST(RealLogs, TheSameSeedGivesTheSameBytesAndAnotherSeedOtherOdometry) {
+  if (!fs::exists(carmen_log("orebro"))) GTEST_SKIP() << "no shared datasets folder next to the project";
+  TempDir dir("import_seed");
+  for (const std::string& run : {"a", "b", "c"}) {
+    const std::string seed = run == "c" ? "2" : "1";
+    const auto r = run_cli({"import-carmen", carmen_log("orebro").string(), "-o", (dir / (run + ".rawlog")).string(),
+                            "--odometry-noise", "standard", "--seed", seed});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  EXPECT_EQ(read_file(dir / "a.rawlog"), read_file(dir / "b.rawlog"));
+  EXPECT_NE(read_file(dir / "a.rawlog"), read_file(dir / "c.rawlog"));
+}
+
+TEST(RealLogs, TheCarmenPlayerPlaysWhatImportWrites) {
+  if (!fs::exists(carmen_log("orebro"))) GTEST_SKIP() << "no shared datasets folder next to the project";
+  TempDir dir("carmen_player");
+  ASSERT_EQ(run_cli({"import-carmen", carmen_log("orebro").string(), "-o", (dir / "o.rawlog").string(), "--gt",
+                     (dir / "o.gt.tum").string()})
+                .exit_code,
+            0);
+  const auto r = run_cli({"run", (share_dir() / "pipelines/slam_carmen.yaml").string(), "--var",
+                          "LOG=" + carmen_log("orebro").string(), "--out", (dir / "run").string(), "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The reference poses at the same repaired times, byte for byte.
+  EXPECT_EQ(read_file(dir / "run/ground_truth.tum"), read_file(dir / "o.gt.tum"));
+  EXPECT_EQ(count_lines(dir / "run/slam.tum"), 237);
+}
+
+TEST(RealLogs, MrptsIcpSlamAppPlaysAnImportedRawlog) {
+  const fs::path ini = "/usr/share/mrpt/config_files/icp-slam/icp-slam_demo_classic.ini";
+  if (!fs::exists(carmen_log("orebro"))) GTEST_SKIP() << "no shared datasets folder next to the project";
+  if (!fs::exists(ini) || run_shell("command -v icp-slam").exit_code != 0) GTEST_SKIP() << "mrpt-apps not installed";
+  TempDir dir("icp_app");
+  ASSERT_EQ(run_cli({"import-carmen", carmen_log("orebro").string(), "-o", (dir / "o.rawlog").string(),
+                     "--odometry-noise", "standard"})
+                .exit_code,
+            0);
+  // The demo settings, reading our rawlog, without windows.
+  const auto edit = run_shell("sed -e 's|^rawlog_file=.*|rawlog_file=" + (dir / "o.rawlog").string() +
+                              "|; s|^SHOW_PROGRESS_3D_REAL_TIME=1|SHOW_PROGRESS_3D_REAL_TIME=0|; "
+                              "s|^SAVE_3D_SCENE=1|SAVE_3D_SCENE=0|; s|^SAVE_POSE_LOG=0|SAVE_POSE_LOG=1|' '" +
+                              ini.string() + "' > '" + (dir / "run.ini").string() + "'");
+  ASSERT_EQ(edit.exit_code, 0) << edit.err;
+  const auto r = run_shell("cd '" + dir.path().string() + "' && icp-slam run.ini");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GE(count_lines(dir / "LOG_ICP-SLAM/log_estimated_path.txt"), 230);
+}
+
+TEST(RealLogs, ALaserAtHeightZeroFailsTheRunAndSaysWhy) {
+  if (!fs::exists(carmen_log("orebro"))) GTEST_SKIP() << "no shared datasets folder next to the project";
+  TempDir dir("laser_height");
+  ASSERT_EQ(run_cli({"import-carmen", carmen_log("orebro").string(), "-o", (dir / "z0.rawlog").string(),
+                     "--laser-height", "0"})
+                .exit_code,
+            0);
+  const auto r = run_cli({"run", (share_dir() / "pipelines/slam_rawlog.yaml").string(), "--var",
+                          "RAWLOG=" + (dir / "z0.rawlog").string(), "--out", (dir / "run").string(), "-q"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("laser height 0.00 m: every line is taken for ground"), std::string::npos) << r.err;
+  // What the run produced is still written, and says why it failed.
+  EXPECT_GT(count_lines(dir / "run/slam.tum"), 200);
+  const auto m = read_json(dir / "run/metrics.json");
+  ASSERT_EQ(m["failures"].size(), 1u);
+}
+
+TEST(RealLogs, ARunThatDropsMostOfItsInputFailsAndSaysWhy) {
+  // Every observation at one timestamp, as MRPT's carmen2rawlog writes them.
+  TempDir dir("dropped_input");
+  write_wall_drive(dir / "one_time.rawlog", 60, 0, 0, /*one_time=*/true);
+  const auto r = run_cli({"run", (share_dir() / "pipelines/slam_rawlog.yaml").string(), "--var",
+                          "RAWLOG=" + (dir / "one_time.rawlog").string(), "--out", (dir / "run").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("dropped"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not newer than the last"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("wallslam: faults: "), std::string::npos) << r.err;  // the one-line summary
+}
+
+TEST(RealLogs, StrictMakesAnyFaultFatal) {
+  TempDir dir("strict");
+  // Five scans of sixty lost: faults the run survives.
+  write_wall_drive(dir / "drive.rawlog", 60, 20, 5, /*one_time=*/false);
+  const auto args = [&](const std::string& out) {
+    return std::vector<std::string>{"run", (share_dir() / "pipelines/slam_rawlog.yaml").string(), "--var",
+                                    "RAWLOG=" + (dir / "drive.rawlog").string(), "--out", (dir / out).string()};
+  };
+  const auto plain = run_cli(args("plain"));
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_NE(plain.err.find("wallslam: faults: 5 (walls.empty_scan 5"), std::string::npos) << plain.err;
+  auto strict_args = args("strict");
+  strict_args.push_back("--strict");
+  const auto strict = run_cli(strict_args);
+  EXPECT_EQ(strict.exit_code, 1);
+  EXPECT_NE(strict.err.find("--strict: faults: "), std::string::npos) << strict.err;
+  EXPECT_EQ(read_file(dir / "plain/slam.tum"), read_file(dir / "strict/slam.tum"));  // outputs still written
+}
