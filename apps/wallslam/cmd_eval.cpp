@@ -30,7 +30,7 @@ struct EvalArgs {
   int gt_offset = 0;
   std::string cov_file = "slam_cov.csv";
   std::string est, gt, align = "se2", relations;
-  double segment = 10.0, max_dt = 0.05;
+  double segment = 10.0, max_dt = 0.05, time_offset = 0;
 };
 
 // NEES of the heading increments in dead-reckoning calibration files (one
@@ -143,7 +143,8 @@ int run(const EvalArgs& a) {
   if (!a.increments.empty()) return run_increments(a);
   if (!a.nees_runs.empty()) return run_nees(a);
   nlohmann::ordered_json j;
-  const auto est = a.est.empty() ? std::vector<core::io::StampedPose>() : core::io::read_tum(a.est);
+  auto est = a.est.empty() ? std::vector<core::io::StampedPose>() : core::io::read_tum(a.est);
+  for (auto& p : est) p.t += a.time_offset;
   std::vector<core::io::StampedPose> gt;
   std::optional<geometry::Pose2> trajectory_motion;
   if (!a.gt.empty()) gt = core::io::read_tum(a.gt);
@@ -173,9 +174,12 @@ int run(const EvalArgs& a) {
   }
   if (!a.map.empty()) map_metrics(a, gt, trajectory_motion, j);
   if (!a.relations.empty()) {
-    const auto rel = eval::relation_error(est, eval::read_relations(a.relations));
+    const auto rel = eval::relation_error(est, eval::read_relations(a.relations), a.max_dt);
     j["relations_used"] = rel.used;
     j["relations_skipped"] = rel.skipped;
+    j["relations_inverted"] = rel.inverted;
+    j["relations_skipped_why"] = {{"no estimate within max_dt of t1", rel.no_pose_at_t1},
+                                  {"no estimate within max_dt of t2", rel.no_pose_at_t2}};
     j["relations_trans_mean_m"] = rel.trans_mean;
     j["relations_trans_std_m"] = rel.trans_std;
     j["relations_rot_mean_deg"] = rel.rot_mean;
@@ -214,7 +218,10 @@ CommandFn add_eval_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--relations", args->relations, "Relations file (t1 t2 x y z roll pitch yaw)")->check(CLI::ExistingFile);
   cmd->add_option("--segment", args->segment, "Segment length of the relative pose error (m)")->check(CLI::PositiveNumber);
-  cmd->add_option("--max-dt", args->max_dt, "Largest time difference of matched poses (s)")->check(CLI::PositiveNumber);
+  cmd->add_option("--max-dt", args->max_dt,
+                  "Largest time difference of matched poses (s), against the ground truth and the relations' times")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--time-offset", args->time_offset, "Seconds added to the estimate's times before matching");
   cmd->callback([cmd, args] {
     if (!args->increments.empty() || !args->nees_runs.empty()) return;
     if (!args->map.empty()) {

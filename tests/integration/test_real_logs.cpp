@@ -187,3 +187,45 @@ TEST(RealLogs, StrictMakesAnyFaultFatal) {
   EXPECT_NE(strict.err.find("--strict: faults: "), std::string::npos) << strict.err;
   EXPECT_EQ(read_file(dir / "plain/slam.tum"), read_file(dir / "strict/slam.tum"));  // outputs still written
 }
+
+TEST(RealLogs, EvalShiftsTheEstimatesClockByTheTimeOffset) {
+  TempDir dir("time_offset");
+  std::string gt, est;
+  for (int k = 0; k < 50; ++k) {
+    char line[160];
+    std::snprintf(line, sizeof line, "%.6f %.3f 0 0 0 0 0 1\n", 100 + 0.2 * k, 0.1 * k);
+    gt += line;
+    std::snprintf(line, sizeof line, "%.6f %.3f 0 0 0 0 0 1\n", 120 + 0.2 * k, 0.1 * k);
+    est += line;
+  }
+  write_file(dir / "gt.tum", gt);
+  write_file(dir / "est.tum", est);
+  const auto off = run_cli({"eval", "--est", (dir / "est.tum").string(), "--gt", (dir / "gt.tum").string()});
+  EXPECT_EQ(off.exit_code, 1);  // twenty seconds apart: nothing matches
+  const auto on = run_cli({"eval", "--est", (dir / "est.tum").string(), "--gt", (dir / "gt.tum").string(),
+                           "--time-offset", "-20"});
+  ASSERT_EQ(on.exit_code, 0) << on.err;
+  const auto j = nlohmann::json::parse(on.out);
+  EXPECT_EQ(j["poses_matched"].get<int>(), 50);
+  EXPECT_LT(j["ate_rmse_m"].get<double>(), 1e-9);
+}
+
+TEST(RealLogs, DenseTrajectoriesHaveAPoseAtEveryOdometryReading) {
+  if (!fs::exists(carmen_log("aces"))) GTEST_SKIP() << "no shared datasets folder next to the project";
+  TempDir dir("dense");
+  const auto r = run_cli({"run", (share_dir() / "pipelines/slam_carmen.yaml").string(), "--var",
+                          "LOG=" + carmen_log("aces").string(), "--set", "trajectory.params.dense=true", "--out",
+                          (dir / "run").string(), "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const int scans = 440, dense = count_lines(dir / "run/slam.tum"), odometry = count_lines(dir / "run/odometry.tum");
+  EXPECT_GT(dense, 10 * scans);
+  EXPECT_LE(dense, odometry);
+  // In time order, each time once.
+  std::ifstream in(dir / "run/slam.tum");
+  double t, last = -1;
+  std::string rest;
+  while (in >> t && std::getline(in, rest)) {
+    EXPECT_GT(t, last);
+    last = t;
+  }
+}

@@ -116,11 +116,12 @@ std::vector<Relation> read_relations(const std::filesystem::path& file) {
     if (!(ss >> t1 >> t2 >> x >> y >> z >> roll >> pitch >> yaw))
       throw core::InputError(core::SourceLocation(file.string(), number),
                              "expected 8 numbers 't1 t2 x y z roll pitch yaw'");
-    if (!(t2 >= t1)) throw core::InputError(core::SourceLocation(file.string(), number), "t2 is before t1");
     (void)z;
     (void)roll;
     (void)pitch;
-    out.push_back({t1, t2, {x, y, yaw}});
+    const Pose2 delta{x, y, yaw};
+    if (t2 >= t1) out.push_back({t1, t2, delta, false});
+    else out.push_back({t2, t1, delta.inverse(), true});
   }
   return out;
 }
@@ -159,8 +160,10 @@ RelationStats relation_error(const std::vector<StampedPose>& est, const std::vec
     const auto a = nearest(est, r.t1, max_dt), b = nearest(est, r.t2, max_dt);
     if (!a || !b) {
       ++s.skipped;
+      ++(a ? s.no_pose_at_t2 : s.no_pose_at_t1);
       continue;
     }
+    s.inverted += r.inverted;
     const Pose2 err = b->relative_to(*a).relative_to(r.delta);
     trans.push_back(std::hypot(err.x, err.y));
     rot.push_back(std::abs(err.theta) * 180.0 / geometry::kPi);

@@ -2,9 +2,13 @@
 
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "wallslam/clock.hpp"
+#include "wallslam/geometry/pose2.hpp"
 #include "wallslam/io/atomic_file.hpp"
 #include "wallslam/io/tum.hpp"
 #include "wallslam/registry.hpp"
@@ -44,6 +48,9 @@ class TrajectoryWriter : public Node {
     s.param("ground_truth_file", "ground_truth.tum", "", "File for the ground truth");
     s.param("covariance_file", "", "",
             "If set, also the estimated poses with their 3x3 covariance (CSV: t,x,y,theta,cxx,cxy,cxt,cyy,cyt,ctt)");
+    s.param("dense", false, "",
+            "Also a pose at every odometry message: the latest estimated pose composed with the odometry since "
+            "(relation metrics on logs with sparse scans then measure the estimate, not interpolation)");
     s.subscribes_port<msgs::pose_t>("pose", "Estimated poses", false);
     s.subscribes_port<msgs::odometry_t>("odometry", "Wheel odometry", false);
     s.subscribes_port<msgs::ground_truth_t>("ground_truth", "True poses (simulation)", false);
@@ -60,10 +67,13 @@ class TrajectoryWriter : public Node {
         cov_.open(cov_output_->temp_path());
         cov_ << "t,x,y,theta,cxx,cxy,cxt,cyy,cyt,ctt\n";
       }
+      dense_ = p.get_bool("dense") && ctx.subscribes("odometry");
       ctx.subscribe<msgs::pose_t>("pose", [this](const msgs::pose_t& m) {
+        if (dense_) flush_dense_before(m.utime);
         pose_->write(io::StampedPose::from_euler(utime_to_seconds(m.utime), m.x, m.y, 0.0, m.theta,
                                                  m.pitch, m.roll));
         if (cov_output_) write_covariance(m);
+        if (dense_) anchor_ = Anchor{{m.x, m.y, m.theta}, odometry_at_or_before(m.utime)};
       });
     }
     if (ctx.subscribes("odometry")) {
@@ -71,6 +81,7 @@ class TrajectoryWriter : public Node {
       ctx.subscribe<msgs::odometry_t>("odometry", [this](const msgs::odometry_t& m) {
         odometry_->write(io::StampedPose::from_euler(utime_to_seconds(m.utime), m.x, m.y, 0.0,
                                                      m.theta, 0.0, 0.0));
+        if (dense_) waiting_.push_back(m);
       });
     }
     if (ctx.subscribes("ground_truth")) {
@@ -83,6 +94,7 @@ class TrajectoryWriter : public Node {
   }
 
   void finish() override {
+    if (dense_) flush_dense_before(std::numeric_limits<int64_t>::max());
     for (auto* stream : {pose_.get(), odometry_.get(), truth_.get()}) {
       if (!stream) continue;
       stream->commit();
@@ -104,7 +116,43 @@ class TrajectoryWriter : public Node {
     cov_ << line;
   }
 
+  // Dense poses: the odometry messages since the last estimated pose wait
+  // until the next one (or the end), then go out composed onto the last,
+  // so the file stays in time order; one at an estimate's own time is the
+  // estimate.
+  struct Anchor {
+    geometry::Pose2 estimate;
+    std::optional<geometry::Pose2> odometry;  // the odometry pose at the estimate's time
+  };
+
+  void flush_dense_before(int64_t utime) {
+    std::size_t k = 0;
+    for (; k < waiting_.size() && waiting_[k].utime < utime; ++k) {
+      const msgs::odometry_t& o = waiting_[k];
+      const geometry::Pose2 odo{o.x, o.y, o.theta};
+      if (anchor_ && anchor_->odometry) {
+        const geometry::Pose2 p = anchor_->estimate.compose(odo.relative_to(*anchor_->odometry));
+        pose_->write(io::StampedPose::from_euler(utime_to_seconds(o.utime), p.x, p.y, 0.0, p.theta, 0.0, 0.0));
+      }
+      last_odometry_ = {o.utime, odo};
+    }
+    waiting_.erase(waiting_.begin(), waiting_.begin() + static_cast<std::ptrdiff_t>(k));
+    while (!waiting_.empty() && waiting_.front().utime == utime) {
+      last_odometry_ = {utime, {waiting_.front().x, waiting_.front().y, waiting_.front().theta}};
+      waiting_.erase(waiting_.begin());
+    }
+  }
+
+  std::optional<geometry::Pose2> odometry_at_or_before(int64_t utime) const {
+    if (last_odometry_ && last_odometry_->first <= utime) return last_odometry_->second;
+    return std::nullopt;
+  }
+
   NodeContext& ctx_;
+  bool dense_ = false;
+  std::vector<msgs::odometry_t> waiting_;
+  std::optional<Anchor> anchor_;
+  std::optional<std::pair<int64_t, geometry::Pose2>> last_odometry_;
   std::unique_ptr<TumStream> pose_, odometry_, truth_;
   std::unique_ptr<io::AtomicOutput> cov_output_;
   std::ofstream cov_;

@@ -50,15 +50,19 @@ struct RpeStats {
 RpeStats relative_error(const std::vector<PosePair>& pairs, double segment_m = 10.0);
 
 // Relations: "t1 t2 x y z roll pitch yaw" lines, the true motion from the
-// pose at t1 to the pose at t2 (in the frame of the first).
+// pose at t1 to the pose at t2 (in the frame of the first). A line with t2
+// before t1 is the same relation the other way round: it is inverted.
 struct Relation {
   double t1, t2;
   geometry::Pose2 delta;
+  bool inverted = false;  // written with t2 before t1
 };
 std::vector<Relation> read_relations(const std::filesystem::path& file);  // InputError on bad lines
 
 struct RelationStats {
   std::size_t used = 0, skipped = 0;
+  std::size_t inverted = 0;                       // of the used ones
+  std::size_t no_pose_at_t1 = 0, no_pose_at_t2 = 0;  // why relations were skipped (both: counted at t1)
   double trans_mean = 0, trans_std = 0;  // m
   double rot_mean = 0, rot_std = 0;      // deg
 };
