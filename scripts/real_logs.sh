@@ -7,6 +7,7 @@
 #
 #   scripts/real_logs.sh [OUT_DIR]            (default out/real_logs)
 #   SEEDS="1 2" BUILD=build scripts/real_logs.sh out/quick
+#   SLAM_ARGS="--set slam.plugin=ekf" scripts/real_logs.sh out/ekf   (extra arguments of the wall-SLAM runs)
 #
 # Writes OUT_DIR/summary.csv (a row per log and seed), OUT_DIR/table.md
 # (medians per log, the README's table) and OUT_DIR/maps/<log>.png (the wall
@@ -17,6 +18,7 @@ cd "$(dirname "$0")/.."
 OUT="${1:-out/real_logs}"
 BUILD="${BUILD:-build}"
 SEEDS="${SEEDS:-1 2 3 4 5}"
+read -r -a SLAM_EXTRA <<< "${SLAM_ARGS:-}"
 DATASETS="${DATASETS:-../shared/datasets}"
 CLI="$BUILD/bin/wallslam"
 
@@ -61,7 +63,7 @@ for log in $logs; do
       continue
     fi
     scans=$(sed -n 's/.*"scans": \([0-9]*\),.*/\1/p' "$dir/in.import.json" | head -n 1)
-    read -r t_slam rc_slam < <(timed_run share/pipelines/slam_rawlog.yaml --var "RAWLOG=$dir/in.rawlog" --out "$dir/slam")
+    read -r t_slam rc_slam < <(timed_run share/pipelines/slam_rawlog.yaml --var "RAWLOG=$dir/in.rawlog" --out "$dir/slam" "${SLAM_EXTRA[@]}")
     read -r t_icp rc_icp < <(timed_run share/pipelines/icp_rawlog.yaml --var "RAWLOG=$dir/in.rawlog" --out "$dir/icp")
     ate_dr=$(ate "$dir/slam/odometry.tum" "$dir/reference.tum")
     ate_slam=$(ate "$dir/slam/slam.tum" "$dir/reference.tum")

@@ -174,6 +174,8 @@ void SlamNode::finish() {
   m.count("walls_added", st.walls_added);
   m.count("corners_shared", st.corners_shared);
   m.count("gate_rejections", st.gate_rejections);
+  m.count("regate_rejections", st.regate_rejections);
+  m.count("ambiguous_observations", st.ambiguous);
   m.count("skipped_observations", st.skipped);
   m.count("extended_ends", st.extended_ends);
   m.count("failed_updates", st.failed_updates);

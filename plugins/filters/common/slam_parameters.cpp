@@ -36,6 +36,14 @@ const core::ParamTable<WallSlamOptions>& wall_slam_params() {
           .add("association_overlap", &O::association_overlap, "m",
                "An observed extent may lie this far beyond a map wall's ends")
           .min(0)
+          .add("max_innovation_m", &O::max_innovation_m, "m",
+               "A wall observed further than this from its prediction is no match, whatever the covariance")
+          .min(0.01)
+          .add("max_innovation_deg", &O::max_innovation_deg, "deg",
+               "A wall observed at an angle further than this from its prediction is no match")
+          .min(0.1)
+          .add("skip_ambiguous", &O::skip_ambiguous, "",
+               "An observation with two map walls inside the gate (nearest-neighbour search) is not used")
           .add("prior_range", &O::prior_range, "m", "Map walls within this distance go into the prior")
           .min(0)
           .add("lost_sigma", &O::lost_sigma, "m", "Position sigma beyond which the pose is reported lost")

@@ -25,7 +25,8 @@ WallSlam::WallSlam(std::unique_ptr<FilterBackend> backend, WallSlamOptions optio
     : backend_(std::move(backend)),
       options_(options),
       alpha_floor_(geometry::deg2rad(options.alpha_noise_floor_deg)),
-      landmark_bearing_floor_(geometry::deg2rad(options.landmark_bearing_floor_deg)) {}
+      landmark_bearing_floor_(geometry::deg2rad(options.landmark_bearing_floor_deg)),
+      max_innovation_angle_(geometry::deg2rad(options.max_innovation_deg)) {}
 
 void WallSlam::start(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov) { backend_->reset(pose, cov); }
 
@@ -75,8 +76,13 @@ std::optional<double> WallSlam::distance(const Observation& o, const MapWall& w)
   if (gap > options_.association_overlap) return std::nullopt;
   Eigen::Vector2d nu = o.z - pred.z;
   nu.y() = angle_diff(o.z.y(), pred.z.y());
+  if (!plausible(nu)) return std::nullopt;
   const Eigen::MatrixXd s = backend_->innovation_cov({w.p[0], w.p[1]}, pred.jacobian, o.r);
   return nu.dot(s.inverse() * nu);
+}
+
+bool WallSlam::plausible(const Eigen::Vector2d& nu) const {
+  return std::abs(nu.x()) <= options_.max_innovation_m && std::abs(nu.y()) <= max_innovation_angle_;
 }
 
 WallDecision WallSlam::associate(const Observation& o, const std::vector<char>& taken) {
@@ -88,15 +94,21 @@ WallDecision WallSlam::associate(const Observation& o, const std::vector<char>& 
   // Nearest neighbour among the other walls around the observation.
   const Vec2 middle = 0.5 * (o.world[0] + o.world[1]);
   const double radius = 0.5 * (o.world[1] - o.world[0]).norm() + 10.0;
-  int best = -1;
+  int best = -1, inside = 0;
   double best_d = options_.gate_chi2;
   for (int id : grid_.near(middle, radius)) {
     if (id == proposed || taken[static_cast<std::size_t>(id)]) continue;
     const auto d = distance(o, walls_[static_cast<std::size_t>(id)]);
-    if (d && *d <= best_d) {
+    if (!d || *d > options_.gate_chi2) continue;
+    ++inside;
+    if (*d <= best_d) {
       best_d = *d;
       best = id;
     }
+  }
+  if (inside > 1 && options_.skip_ambiguous) {
+    ++stats_.ambiguous;
+    return {WallDecision::kSkip};
   }
   if (best >= 0) return {best};
   if (o.msg->is_new_wall && (o.q[1] - o.q[0]).norm() >= options_.min_new_wall_length) return {WallDecision::kNew};
@@ -166,6 +178,13 @@ void WallSlam::update_wall(MapWall& w, const Observation& o) {
   nu.y() = angle_diff(o.z.y(), pred.z.y());
   const Eigen::MatrixXd s = backend_->innovation_cov({w.p[0], w.p[1]}, pred.jacobian, o.r);
   const double nis = nu.dot(s.inverse() * nu);
+  // Gated again against the state it is applied to: the scan's earlier
+  // updates have moved it since the association was decided.
+  if (nis > options_.gate_chi2 || !plausible(nu)) {
+    ++stats_.regate_rejections;
+    trace('w', w.id, nu, s, false);
+    return;
+  }
   const bool accepted = backend_->update({w.p[0], w.p[1]}, nu, pred.jacobian, o.r);
   if (accepted) {
     ++stats_.wall_updates;

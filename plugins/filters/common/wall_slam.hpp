@@ -39,6 +39,13 @@ struct WallSlamOptions {
   double min_new_wall_length = 1.0;  // m
   double corner_reuse_distance = 1.0;// m: a corner joins an existing endpoint this close
   double association_overlap = 3.0;  // m: an observed extent may lie this far off a map wall's
+  // Innovations beyond these are no match whatever the covariance says: a
+  // filter that has lost its heading makes everything fit its gate.
+  double max_innovation_m = 1.5;
+  double max_innovation_deg = 15.0;
+  // Walls found by the nearest-neighbour search: two candidates inside the
+  // gate are an ambiguity, and the observation is not used.
+  bool skip_ambiguous = true;
   double prior_range = 45.0;         // m: walls sent in the prior
   double lost_sigma = 5.0;           // m: position sigma beyond which the pose is "lost"
   double landmark_gate_chi2 = 13.8;
@@ -76,7 +83,7 @@ using UpdateTrace = std::function<void(const UpdateRecord&)>;
 struct WallSlamStats {
   int64_t scans = 0, predictions = 0;
   int64_t wall_updates = 0, endpoint_updates = 0, walls_added = 0, corners_shared = 0;
-  int64_t gate_rejections = 0, skipped = 0, extended_ends = 0, failed_updates = 0;
+  int64_t gate_rejections = 0, regate_rejections = 0, ambiguous = 0, skipped = 0, extended_ends = 0, failed_updates = 0;
   int64_t landmark_updates = 0, landmarks_added = 0;
   // Normalised innovation squared of the accepted wall updates (2 dof; its
   // mean is 2 when the filter's covariances are right).
@@ -130,6 +137,7 @@ class WallSlam {
   Observation prepare(const core::msgs::wall_observation_t& w, const SensorGeometry& geometry) const;
   // Mahalanobis distance of an observation from a map wall (nullopt: no overlap).
   std::optional<double> distance(const Observation& o, const MapWall& w);
+  bool plausible(const Eigen::Vector2d& innovation) const;
   WallDecision associate(const Observation& o, const std::vector<char>& taken);
   void update_wall(MapWall& w, const Observation& o);
   void update_endpoints(MapWall& w, const Observation& o);
@@ -141,7 +149,7 @@ class WallSlam {
 
   std::unique_ptr<FilterBackend> backend_;
   WallSlamOptions options_;
-  double alpha_floor_, landmark_bearing_floor_;  // rad, from the options' degrees
+  double alpha_floor_, landmark_bearing_floor_, max_innovation_angle_;  // rad, from the options' degrees
   std::vector<MapWall> walls_;
   std::unordered_map<int, std::vector<int>> point_walls_;  // point id -> walls using it
   std::unordered_map<int, int> landmarks_;                 // sensor landmark id -> point id

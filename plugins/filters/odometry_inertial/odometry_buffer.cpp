@@ -37,7 +37,9 @@ std::optional<OdometryReading> OdometryBuffer::at(int64_t utime) const {
 double OdometryBuffer::largest_gap(int64_t t0, int64_t t1) const {
   double gap = 0;
   for (std::size_t i = 1; i < readings_.size(); ++i) {
-    if (readings_[i].utime < t0 || readings_[i - 1].utime > t1) continue;
+    // Pairs that overlap (t0, t1): one that starts at t1 is the next
+    // interval's gap, one that ends at t0 the previous one's.
+    if (readings_[i].utime <= t0 || readings_[i - 1].utime >= t1) continue;
     gap = std::max(gap, (readings_[i].utime - readings_[i - 1].utime) * 1e-6);
   }
   return gap;
