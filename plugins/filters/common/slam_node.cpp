@@ -176,6 +176,8 @@ void SlamNode::finish() {
   m.count("gate_rejections", st.gate_rejections);
   m.count("regate_rejections", st.regate_rejections);
   m.count("ambiguous_observations", st.ambiguous);
+  m.count("joint_rejections", st.joint_rejections);
+  m.count("unsupported_scans", st.unsupported_scans);
   m.count("skipped_observations", st.skipped);
   m.count("extended_ends", st.extended_ends);
   m.count("failed_updates", st.failed_updates);

@@ -44,6 +44,14 @@ const core::ParamTable<WallSlamOptions>& wall_slam_params() {
           .min(0.1)
           .add("skip_ambiguous", &O::skip_ambiguous, "",
                "An observation with two map walls inside the gate (nearest-neighbour search) is not used")
+          .add("joint_compatibility", &O::joint_compatibility, "",
+               "A scan's associations must be jointly compatible; the worst is dropped until they are")
+          .add("relocalise_sigma", &O::relocalise_sigma, "m",
+               "Above this position sigma a scan's associations count only if two walls at an angle pin the pose")
+          .min(0)
+          .add("relocalise_min_angle_deg", &O::relocalise_min_angle_deg, "deg",
+               "The angle between the two walls that pin an uncertain pose")
+          .range(0, 90)
           .add("prior_range", &O::prior_range, "m", "Map walls within this distance go into the prior")
           .min(0)
           .add("lost_sigma", &O::lost_sigma, "m", "Position sigma beyond which the pose is reported lost")

@@ -154,6 +154,8 @@ void WallSlam::observe_walls(const msgs::wall_observations_t& scan) {
       if (decisions.back().map_wall >= 0) taken[static_cast<std::size_t>(decisions.back().map_wall)] = 1;
       else if (o.msg->map_id >= 0) ++stats_.gate_rejections;
     }
+    if (options_.joint_compatibility) check_joint_compatibility(obs, decisions);
+    require_support(obs, decisions);
   }
   if (record_) {
     record_->resize(index + 1);
@@ -167,6 +169,80 @@ void WallSlam::observe_walls(const msgs::wall_observations_t& scan) {
     if (decisions[i].map_wall == WallDecision::kNew) created[i] = add_wall(obs[i], obs, decisions, created);
     else if (decisions[i].map_wall == WallDecision::kSkip) ++stats_.skipped;
   }
+}
+
+namespace {
+
+// The chi-square value at 99.9 % for `dof` degrees of freedom
+// (Wilson-Hilferty; within 1 % of the table from 2 dof on).
+double chi2_999(int dof) {
+  const double k = dof, z = 3.0902;
+  const double a = 2.0 / (9.0 * k);
+  return k * std::pow(1 - a + z * std::sqrt(a), 3);
+}
+
+std::vector<std::size_t> associated(const std::vector<WallDecision>& decisions) {
+  std::vector<std::size_t> used;
+  for (std::size_t i = 0; i < decisions.size(); ++i)
+    if (decisions[i].map_wall >= 0) used.push_back(i);
+  return used;
+}
+
+}  // namespace
+
+void WallSlam::check_joint_compatibility(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions) {
+  // Bounded: one observation dropped per round, at most one round per
+  // association.
+  for (std::vector<std::size_t> used = associated(decisions); used.size() >= 2; used = associated(decisions)) {
+    std::vector<int> ids;
+    for (std::size_t i : used)
+      for (int p : walls_[static_cast<std::size_t>(decisions[i].map_wall)].p)
+        if (std::find(ids.begin(), ids.end(), p) == ids.end()) ids.push_back(p);
+    backend_->activate(ids);
+    const Eigen::Vector3d pose = backend_->pose();
+    const Eigen::Index n = static_cast<Eigen::Index>(used.size());
+    Eigen::MatrixXd h = Eigen::MatrixXd::Zero(2 * n, 3 + 2 * static_cast<Eigen::Index>(ids.size()));
+    Eigen::MatrixXd r = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+    Eigen::VectorXd nu(2 * n), nis(n);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const Observation& o = obs[used[static_cast<std::size_t>(k)]];
+      const MapWall& w = walls_[static_cast<std::size_t>(decisions[used[static_cast<std::size_t>(k)]].map_wall)];
+      const WallPrediction pred = predict_wall(pose, backend_->point(w.p[0]), backend_->point(w.p[1]), o.geometry);
+      Eigen::Vector2d e = o.z - pred.z;
+      e.y() = angle_diff(o.z.y(), pred.z.y());
+      nu.segment<2>(2 * k) = e;
+      h.block<2, 3>(2 * k, 0) = pred.jacobian.leftCols<3>();
+      for (int end = 0; end < 2; ++end) {
+        const auto col = 3 + 2 * (std::find(ids.begin(), ids.end(), w.p[end]) - ids.begin());
+        h.block<2, 2>(2 * k, col) += pred.jacobian.block<2, 2>(0, 3 + 2 * end);
+      }
+      r.block<2, 2>(2 * k, 2 * k) = o.r;
+      const Eigen::MatrixXd s = backend_->innovation_cov({w.p[0], w.p[1]}, pred.jacobian, o.r);
+      nis(k) = e.dot(s.ldlt().solve(e));
+    }
+    const Eigen::MatrixXd s = backend_->innovation_cov(ids, h, r);
+    if (nu.dot(s.ldlt().solve(nu)) <= chi2_999(static_cast<int>(2 * n))) return;
+    Eigen::Index worst = 0;
+    nis.maxCoeff(&worst);
+    decisions[used[static_cast<std::size_t>(worst)]] = {WallDecision::kSkip};
+    ++stats_.joint_rejections;
+  }
+}
+
+void WallSlam::require_support(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions) {
+  const Eigen::Matrix3d p = backend_->pose_cov();
+  if (std::sqrt(std::max(0.0, p(0, 0) + p(1, 1))) <= options_.relocalise_sigma) return;
+  const std::vector<std::size_t> used = associated(decisions);
+  const double min_angle = geometry::deg2rad(options_.relocalise_min_angle_deg);
+  for (std::size_t a = 0; a < used.size(); ++a)
+    for (std::size_t b = a + 1; b < used.size(); ++b) {
+      // Lines: angles modulo pi.
+      const double d = std::abs(angle_diff(2 * obs[used[a]].z.y(), 2 * obs[used[b]].z.y())) / 2;
+      if (d >= min_angle) return;
+    }
+  if (used.empty()) return;
+  for (std::size_t i : used) decisions[i] = {WallDecision::kSkip};
+  ++stats_.unsupported_scans;
 }
 
 void WallSlam::update_wall(MapWall& w, const Observation& o) {

@@ -46,6 +46,15 @@ struct WallSlamOptions {
   // Walls found by the nearest-neighbour search: two candidates inside the
   // gate are an ambiguity, and the observation is not used.
   bool skip_ambiguous = true;
+  // A scan's associations must be jointly compatible (stacked innovation
+  // against its joint covariance, chi-square 99.9 %); the worst one is
+  // dropped until they are.
+  bool joint_compatibility = true;
+  // A pose this uncertain (position sigma, m) fits almost any single wall:
+  // its associations count only when they hold two walls at least
+  // `relocalise_min_angle_deg` apart, which pin the pose together.
+  double relocalise_sigma = 1.0;
+  double relocalise_min_angle_deg = 30.0;
   double prior_range = 45.0;         // m: walls sent in the prior
   double lost_sigma = 5.0;           // m: position sigma beyond which the pose is "lost"
   double landmark_gate_chi2 = 13.8;
@@ -83,7 +92,8 @@ using UpdateTrace = std::function<void(const UpdateRecord&)>;
 struct WallSlamStats {
   int64_t scans = 0, predictions = 0;
   int64_t wall_updates = 0, endpoint_updates = 0, walls_added = 0, corners_shared = 0;
-  int64_t gate_rejections = 0, regate_rejections = 0, ambiguous = 0, skipped = 0, extended_ends = 0, failed_updates = 0;
+  int64_t gate_rejections = 0, regate_rejections = 0, ambiguous = 0, joint_rejections = 0, unsupported_scans = 0,
+          skipped = 0, extended_ends = 0, failed_updates = 0;
   int64_t landmark_updates = 0, landmarks_added = 0;
   // Normalised innovation squared of the accepted wall updates (2 dof; its
   // mean is 2 when the filter's covariances are right).
@@ -139,6 +149,8 @@ class WallSlam {
   std::optional<double> distance(const Observation& o, const MapWall& w);
   bool plausible(const Eigen::Vector2d& innovation) const;
   WallDecision associate(const Observation& o, const std::vector<char>& taken);
+  void check_joint_compatibility(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions);
+  void require_support(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions);
   void update_wall(MapWall& w, const Observation& o);
   void update_endpoints(MapWall& w, const Observation& o);
   void extend_ends(MapWall& w, const Observation& o);

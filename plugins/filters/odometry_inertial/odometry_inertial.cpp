@@ -173,6 +173,13 @@ class OdometryInertial : public Node {
 
   bool imu_seen() const { return last_imu_ != 0; }
 
+  // The odometry's own displacement minus the arc of its path length and
+  // turn (zero for encoders that roll along an arc), in the start frame.
+  static Eigen::Vector2d off_arc_offset(const geometry::Pose2& d, double path) {
+    const ArcMotion a = arc_motion(path, d.theta, 0, 0, 0);
+    return {d.x - a.dx, d.y - a.dy};
+  }
+
   // At the end of the data: the odometry reaches the scan, and so does the
   // IMU if there is one (a log without one is not waited for any more).
   bool covered_at_end(int64_t t) const {
@@ -287,6 +294,11 @@ class OdometryInertial : public Node {
     ArcMotion arc =
         arc_motion(distance, h.dtheta, var_distance, h.variance, noise_.lateral_per_m * std::abs(distance));
     arc.covariance += Eigen::Vector3d(step_var_xy_, step_var_xy_, step_var_theta_).asDiagonal();
+    // What the odometry reported beyond an arc (sideways steps: a base
+    // that slipped, or a log whose odometry was re-anchored) is motion too.
+    const Eigen::Vector2d off_arc = off_arc_offset(d, o1->path - o0->path);
+    arc.dx += off_arc.x();
+    arc.dy += off_arc.y();
     out.prev_utime = t0;
     out.dx = arc.dx;
     out.dy = arc.dy;
