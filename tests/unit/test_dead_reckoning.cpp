@@ -144,4 +144,19 @@ TEST(OdometryBuffer, InterpolatesDropsOldAndMeasuresGaps) {
   EXPECT_NEAR(mid->path, 0.5, 1e-12);
   EXPECT_FALSE(b.at(700000));
   EXPECT_NEAR(b.largest_gap(0, 600000), 0.5, 1e-12);
+  // A gap belongs to the interval it lies in: the one that starts at 0.1 s
+  // is not the gap of the interval that ends there.
+  EXPECT_NEAR(b.largest_gap(0, 100000), 0.1, 1e-12);
+  EXPECT_NEAR(b.largest_gap(100000, 600000), 0.5, 1e-12);
+}
+
+TEST(ArcMotion, WhatTheOdometryReportsBeyondAnArcIsKept) {
+  // Encoders along an arc: nothing beyond it.
+  const ArcMotion arc = arc_motion(1.0, 0.3, 0, 0, 0);
+  const Eigen::Vector2d none = off_arc_offset({arc.dx, arc.dy, arc.dtheta}, 1.0);
+  EXPECT_NEAR(none.norm(), 0, 1e-12);
+  // A sideways step of 0.2 m (a re-anchored odometry): kept whole.
+  const Eigen::Vector2d side = off_arc_offset({0.0, 0.2, 0.0}, 0.0);
+  EXPECT_NEAR(side.x(), 0, 1e-12);
+  EXPECT_NEAR(side.y(), 0.2, 1e-12);
 }

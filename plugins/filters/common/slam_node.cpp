@@ -178,6 +178,7 @@ void SlamNode::finish() {
   m.count("ambiguous_observations", st.ambiguous);
   m.count("joint_rejections", st.joint_rejections);
   m.count("unsupported_scans", st.unsupported_scans);
+  m.count("walls_held_back", st.walls_held_back);
   m.count("skipped_observations", st.skipped);
   m.count("extended_ends", st.extended_ends);
   m.count("failed_updates", st.failed_updates);

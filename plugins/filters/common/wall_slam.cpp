@@ -229,9 +229,20 @@ void WallSlam::check_joint_compatibility(const std::vector<Observation>& obs, st
   }
 }
 
-void WallSlam::require_support(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions) {
+bool WallSlam::relocalising() const {
   const Eigen::Matrix3d p = backend_->pose_cov();
-  if (std::sqrt(std::max(0.0, p(0, 0) + p(1, 1))) <= options_.relocalise_sigma) return;
+  return std::sqrt(std::max(0.0, p(0, 0) + p(1, 1))) > options_.relocalise_sigma;
+}
+
+void WallSlam::require_support(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions) {
+  if (!relocalising()) return;
+  // Nor does it start walls: placed from a pose this uncertain they would
+  // cross the buildings once the pose is found again.
+  for (auto& d : decisions)
+    if (d.map_wall == WallDecision::kNew) {
+      d = {WallDecision::kSkip};
+      ++stats_.walls_held_back;
+    }
   const std::vector<std::size_t> used = associated(decisions);
   const double min_angle = geometry::deg2rad(options_.relocalise_min_angle_deg);
   for (std::size_t a = 0; a < used.size(); ++a)

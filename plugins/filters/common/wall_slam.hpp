@@ -93,7 +93,7 @@ struct WallSlamStats {
   int64_t scans = 0, predictions = 0;
   int64_t wall_updates = 0, endpoint_updates = 0, walls_added = 0, corners_shared = 0;
   int64_t gate_rejections = 0, regate_rejections = 0, ambiguous = 0, joint_rejections = 0, unsupported_scans = 0,
-          skipped = 0, extended_ends = 0, failed_updates = 0;
+          walls_held_back = 0, skipped = 0, extended_ends = 0, failed_updates = 0;
   int64_t landmark_updates = 0, landmarks_added = 0;
   // Normalised innovation squared of the accepted wall updates (2 dof; its
   // mean is 2 when the filter's covariances are right).
@@ -126,6 +126,8 @@ class WallSlam {
   const std::vector<MapWall>& walls() const { return walls_; }
   const WallSlamStats& stats() const { return stats_; }
   bool lost() const;
+  // The pose is too uncertain to tell one wall from another (relocalise_sigma).
+  bool relocalising() const;
 
  private:
   // The filter's pose, its covariance and the tilt into a pose or prior

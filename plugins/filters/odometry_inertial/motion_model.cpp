@@ -41,4 +41,9 @@ ArcMotion arc_motion(double distance, double dtheta, double var_distance, double
   return m;
 }
 
+Eigen::Vector2d off_arc_offset(const geometry::Pose2& d, double path) {
+  const ArcMotion a = arc_motion(path, d.theta, 0, 0, 0);
+  return {d.x - a.dx, d.y - a.dy};
+}
+
 }  // namespace wallslam::filters

@@ -173,13 +173,6 @@ class OdometryInertial : public Node {
 
   bool imu_seen() const { return last_imu_ != 0; }
 
-  // The odometry's own displacement minus the arc of its path length and
-  // turn (zero for encoders that roll along an arc), in the start frame.
-  static Eigen::Vector2d off_arc_offset(const geometry::Pose2& d, double path) {
-    const ArcMotion a = arc_motion(path, d.theta, 0, 0, 0);
-    return {d.x - a.dx, d.y - a.dy};
-  }
-
   // At the end of the data: the odometry reaches the scan, and so does the
   // IMU if there is one (a log without one is not waited for any more).
   bool covered_at_end(int64_t t) const {

@@ -1,0 +1,173 @@
+// The wall SLAM's association rules that keep one bad observation (or a
+// lost pose) from moving the map: plausibility bounds, ambiguity, joint
+// compatibility, and the support an uncertain pose needs.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ekf_backend.hpp"
+#include "wall_slam.hpp"
+
+using namespace wallslam;
+using namespace wallslam::filters;
+namespace msgs = core::msgs;
+
+namespace {
+
+using Vec = Eigen::Vector2d;
+
+// The observation of the world segment a-b from `pose` (level laser at
+// the robot's centre), with a small line covariance.
+msgs::wall_observation_t observe(const Eigen::Vector3d& pose, const Vec& a, const Vec& b, int map_id,
+                                 bool is_new) {
+  const double c = std::cos(pose.z()), s = std::sin(pose.z());
+  auto local = [&](const Vec& p) {
+    const Vec d = p - pose.head<2>();
+    return Vec(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  };
+  const Vec p0 = local(a), p1 = local(b);
+  const Vec t = (p1 - p0).normalized();
+  Vec n(-t.y(), t.x());
+  double rho = n.dot(p0);
+  if (rho < 0) {
+    n = -n;
+    rho = -rho;
+  }
+  msgs::wall_observation_t w{};
+  w.map_id = map_id;
+  w.track_id = -1;
+  w.is_new_wall = is_new;
+  w.rho = rho;
+  w.alpha = std::atan2(n.y(), n.x());
+  w.cov[0] = 1e-4;
+  w.cov[3] = 1e-5;
+  w.x0 = p0.x();
+  w.y0 = p0.y();
+  w.x1 = p1.x();
+  w.y1 = p1.y();
+  w.npoints = 50;
+  w.length = static_cast<float>((p1 - p0).norm());
+  for (int e = 0; e < 2; ++e) w.corner_with[e] = -1;
+  return w;
+}
+
+msgs::wall_observations_t scan(int64_t utime, std::vector<msgs::wall_observation_t> walls) {
+  msgs::wall_observations_t s{};
+  s.utime = utime;
+  s.sensor_pose[2] = 0.4;
+  s.walls = std::move(walls);
+  s.nwalls = static_cast<int32_t>(s.walls.size());
+  return s;
+}
+
+// A motion of nothing with the given position and heading sigma.
+msgs::motion_t stay(int64_t utime, double sigma_xy, double sigma_theta) {
+  msgs::motion_t m{};
+  m.utime = utime;
+  m.prev_utime = utime - 200000;
+  m.cov[0] = m.cov[4] = sigma_xy * sigma_xy;
+  m.cov[8] = sigma_theta * sigma_theta;
+  return m;
+}
+
+const Eigen::Vector3d kOrigin(0, 0, 0);
+// A wall 5 m ahead (across x) and one 4 m to the left (along x).
+const Vec kAhead0(5, -3), kAhead1(5, 3), kLeft0(-2, 4), kLeft1(4, 4);
+
+// A map of the two walls, seen from a well-known origin.
+WallSlam mapped(WallSlamOptions o = {}) {
+  WallSlam slam(std::make_unique<EkfBackend>(), o);
+  slam.start(kOrigin, 1e-6 * Eigen::Matrix3d::Identity());
+  slam.observe_walls(scan(1000000, {observe(kOrigin, kAhead0, kAhead1, -1, true),
+                                    observe(kOrigin, kLeft0, kLeft1, -1, true)}));
+  EXPECT_EQ(slam.walls().size(), 2u);
+  return slam;
+}
+
+}  // namespace
+
+TEST(WallAssociation, AWallFarOffItsPredictionIsNoMatchWhateverTheCovariance) {
+  WallSlam slam = mapped();
+  slam.predict(stay(1200000, 0.3, 1.0));  // heading sigma 57 deg: everything fits the gate
+  // The wall ahead, seen 40 deg turned.
+  const Eigen::Vector3d turned(0, 0, 0.7);
+  slam.observe_walls(scan(1200000, {observe(turned, kAhead0, kAhead1, 0, false)}));
+  EXPECT_EQ(slam.stats().wall_updates, 0);
+  EXPECT_EQ(slam.stats().gate_rejections, 1);
+  // The same with the bound lifted is taken.
+  WallSlamOptions loose;
+  loose.max_innovation_deg = 90;
+  WallSlam trusting = mapped(loose);
+  trusting.predict(stay(1200000, 0.3, 1.0));
+  trusting.observe_walls(scan(1200000, {observe(turned, kAhead0, kAhead1, 0, false)}));
+  EXPECT_EQ(trusting.stats().wall_updates, 1);
+}
+
+TEST(WallAssociation, TwoMapWallsInsideTheGateAreAnAmbiguity) {
+  WallSlamOptions o;
+  o.relocalise_sigma = 10;
+  WallSlam slam(std::make_unique<EkfBackend>(), o);
+  slam.start(kOrigin, 1e-6 * Eigen::Matrix3d::Identity());
+  // Two parallel walls 0.4 m apart ahead.
+  slam.observe_walls(scan(1000000, {observe(kOrigin, {5, -3}, {5, 3}, -1, true),
+                                    observe(kOrigin, {5.4, 3.5}, {5.4, 9}, -1, true)}));
+  ASSERT_EQ(slam.walls().size(), 2u);
+  slam.predict(stay(1200000, 0.5, 0.01));
+  // A wall between them, overlapping both, that nobody proposed.
+  slam.observe_walls(scan(1200000, {observe(kOrigin, {5.2, 1}, {5.2, 6}, -1, false)}));
+  EXPECT_EQ(slam.stats().ambiguous, 1);
+  EXPECT_EQ(slam.stats().wall_updates, 0);
+}
+
+TEST(WallAssociation, JointlyIncompatibleAssociationsAreNotAllUsed) {
+  WallSlamOptions o;
+  o.relocalise_sigma = 10;
+  WallSlam slam(std::make_unique<EkfBackend>(), o);
+  slam.start(kOrigin, 1e-6 * Eigen::Matrix3d::Identity());
+  // Two parallel walls across x, ahead and behind.
+  slam.observe_walls(scan(1000000, {observe(kOrigin, {5, -3}, {5, 3}, -1, true),
+                                    observe(kOrigin, {-5, -3}, {-5, 3}, -1, true)}));
+  ASSERT_EQ(slam.walls().size(), 2u);
+  slam.predict(stay(1200000, 0.3, 1e-4));
+  // Each alone fits (the robot 0.6 m forward, or 0.6 m back: 2 sigma),
+  // together they cannot: one pose does not explain both.
+  auto ahead = observe(Eigen::Vector3d(0.6, 0, 0), {5, -3}, {5, 3}, 0, false);
+  auto behind = observe(Eigen::Vector3d(-0.6, 0, 0), {-5, -3}, {-5, 3}, 1, false);
+  slam.observe_walls(scan(1200000, {ahead, behind}));
+  EXPECT_GE(slam.stats().joint_rejections, 1);
+  EXPECT_EQ(slam.stats().wall_updates, 1);
+
+  // Without the joint test the first is applied and the second, gated
+  // again against the state it would be applied to, no longer fits.
+  WallSlamOptions off = o;
+  off.joint_compatibility = false;
+  WallSlam naive(std::make_unique<EkfBackend>(), off);
+  naive.start(kOrigin, 1e-6 * Eigen::Matrix3d::Identity());
+  naive.observe_walls(scan(1000000, {observe(kOrigin, {5, -3}, {5, 3}, -1, true),
+                                     observe(kOrigin, {-5, -3}, {-5, 3}, -1, true)}));
+  naive.predict(stay(1200000, 0.3, 1e-4));
+  naive.observe_walls(scan(1200000, {ahead, behind}));
+  EXPECT_EQ(naive.stats().joint_rejections, 0);
+  EXPECT_EQ(naive.stats().regate_rejections, 1);
+  EXPECT_EQ(naive.stats().wall_updates, 1);
+}
+
+TEST(WallAssociation, AnUncertainPoseUsesOnlyWallsThatPinItTogether) {
+  WallSlam slam = mapped();
+  slam.predict(stay(1200000, 2.0, 0.01));  // position sigma 2.8 m > relocalise_sigma
+  ASSERT_TRUE(slam.relocalising());
+  // One wall alone: not used, nor is a new one started.
+  slam.observe_walls(scan(1200000, {observe(kOrigin, kAhead0, kAhead1, 0, false),
+                                    observe(kOrigin, {-6, -2}, {-6, 2}, -1, true)}));
+  EXPECT_EQ(slam.stats().wall_updates, 0);
+  EXPECT_EQ(slam.stats().unsupported_scans, 1);
+  EXPECT_EQ(slam.stats().walls_held_back, 1);
+  EXPECT_EQ(slam.walls().size(), 2u);
+  // Both walls, at right angles: the pose is found again.
+  slam.predict(stay(1400000, 0, 0));
+  slam.observe_walls(scan(1400000, {observe(kOrigin, kAhead0, kAhead1, 0, false),
+                                    observe(kOrigin, kLeft0, kLeft1, 1, false)}));
+  EXPECT_EQ(slam.stats().wall_updates, 2);
+  EXPECT_FALSE(slam.relocalising());
+}
