@@ -24,6 +24,10 @@ nodes:
       turn_sharp: ${TURN_VAR_SHARP|1.0e-2}
       distance_per_m: ${DISTANCE_VAR_PER_M|2.0e-3}
       lateral_per_m: ${LATERAL_VAR_PER_M|2.0e-3}
+      # A log's odometry is a pose sequence of unknown origin (a scan
+      # matcher's, re-anchored, in corrected CARMEN logs): keep what it says,
+      # sideways steps included.
+      off_arc_motion: true
     subscribes: { odometry: ODOM, scan: SCAN }
     publishes: { motion: MOTION, pose: DR_POSE }
   - name: walls

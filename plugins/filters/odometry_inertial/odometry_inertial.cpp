@@ -41,6 +41,9 @@ class OdometryInertial : public Node {
     s.param("step_sigma_xy", 0.0, "m", "Translation noise (1 sigma, x and y) of every increment, moving or not").min(0);
     s.param("step_sigma_theta_deg", 0.0, "deg", "Heading noise (1 sigma) of every increment, moving or not").min(0);
     s.param("slope_correction", true, "", "Project odometry onto the horizontal and its turns onto the vertical with pitch/roll");
+    s.param("off_arc_motion", false, "",
+            "Also move by what the odometry reports beyond an arc (sideways steps): for odometry that is a pose "
+            "sequence of another estimator (logs), not for wheel encoders, which cannot see sideways motion");
     s.param("imu_timeout", 0.3, "s", "No IMU sample for this long is an outage").min(0.01);
     s.param("max_wait", 0.5, "s", "How long a scan waits for later samples before it is extrapolated").min(0);
     s.param("odometry_gap", 0.3, "s", "Longer gaps between odometry readings are flagged").min(0.01);
@@ -76,6 +79,7 @@ class OdometryInertial : public Node {
     step_var_xy_ = std::pow(p.get_double("step_sigma_xy"), 2);
     step_var_theta_ = std::pow(geometry::deg2rad(p.get_double("step_sigma_theta_deg")), 2);
     slope_correction_ = p.get_bool("slope_correction");
+    off_arc_motion_ = p.get_bool("off_arc_motion");
     imu_timeout_us_ = static_cast<int64_t>(p.get_double("imu_timeout") * 1e6);
     max_wait_us_ = static_cast<int64_t>(p.get_double("max_wait") * 1e6);
     odometry_gap_s_ = p.get_double("odometry_gap");
@@ -287,11 +291,13 @@ class OdometryInertial : public Node {
     ArcMotion arc =
         arc_motion(distance, h.dtheta, var_distance, h.variance, noise_.lateral_per_m * std::abs(distance));
     arc.covariance += Eigen::Vector3d(step_var_xy_, step_var_xy_, step_var_theta_).asDiagonal();
-    // What the odometry reported beyond an arc (sideways steps: a base
-    // that slipped, or a log whose odometry was re-anchored) is motion too.
-    const Eigen::Vector2d off_arc = off_arc_offset(d, o1->path - o0->path);
-    arc.dx += off_arc.x();
-    arc.dy += off_arc.y();
+    // What the odometry reported beyond an arc (sideways steps of a log
+    // whose odometry was re-anchored) is motion too, where asked for.
+    if (off_arc_motion_) {
+      const Eigen::Vector2d off_arc = off_arc_offset(d, o1->path - o0->path);
+      arc.dx += off_arc.x();
+      arc.dy += off_arc.y();
+    }
     out.prev_utime = t0;
     out.dx = arc.dx;
     out.dy = arc.dy;
@@ -360,7 +366,7 @@ class OdometryInertial : public Node {
   Publisher<msgs::pose_t> pose_pub_;
   std::string mode_;
   HeadingNoise noise_;
-  bool slope_correction_ = true, imu_wired_ = false;
+  bool slope_correction_ = true, off_arc_motion_ = false, imu_wired_ = false;
   int64_t imu_timeout_us_ = 0, max_wait_us_ = 0;
   double odometry_gap_s_ = 0.3;
   double step_var_xy_ = 0, step_var_theta_ = 0;
