@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "ekf_backend.hpp"
@@ -75,14 +76,23 @@ const Eigen::Vector3d kOrigin(0, 0, 0);
 // A wall 5 m ahead (across x) and one 4 m to the left (along x).
 const Vec kAhead0(5, -3), kAhead1(5, 3), kLeft0(-2, 4), kLeft1(4, 4);
 
-// A map of the two walls, seen from a well-known origin.
-WallSlam mapped(WallSlamOptions o = {}) {
+// A map of two walls (world segments), seen from a well-known origin.
+WallSlam map_of(const std::array<Vec, 4>& walls, WallSlamOptions o = {}) {
   WallSlam slam(std::make_unique<EkfBackend>(), o);
   slam.start(kOrigin, 1e-6 * Eigen::Matrix3d::Identity());
-  slam.observe_walls(scan(1000000, {observe(kOrigin, kAhead0, kAhead1, -1, true),
-                                    observe(kOrigin, kLeft0, kLeft1, -1, true)}));
+  slam.observe_walls(scan(1000000, {observe(kOrigin, walls[0], walls[1], -1, true),
+                                    observe(kOrigin, walls[2], walls[3], -1, true)}));
   EXPECT_EQ(slam.walls().size(), 2u);
   return slam;
+}
+
+// The wall ahead and the wall to the left.
+WallSlam mapped(WallSlamOptions o = {}) { return map_of({kAhead0, kAhead1, kLeft0, kLeft1}, o); }
+
+WallSlamOptions no_relocalising() {
+  WallSlamOptions o;
+  o.relocalise_sigma = 10;
+  return o;
 }
 
 }  // namespace
@@ -105,14 +115,8 @@ TEST(WallAssociation, AWallFarOffItsPredictionIsNoMatchWhateverTheCovariance) {
 }
 
 TEST(WallAssociation, TwoMapWallsInsideTheGateAreAnAmbiguity) {
-  WallSlamOptions o;
-  o.relocalise_sigma = 10;
-  WallSlam slam(std::make_unique<EkfBackend>(), o);
-  slam.start(kOrigin, 1e-6 * Eigen::Matrix3d::Identity());
   // Two parallel walls 0.4 m apart ahead.
-  slam.observe_walls(scan(1000000, {observe(kOrigin, {5, -3}, {5, 3}, -1, true),
-                                    observe(kOrigin, {5.4, 3.5}, {5.4, 9}, -1, true)}));
-  ASSERT_EQ(slam.walls().size(), 2u);
+  WallSlam slam = map_of({Vec(5, -3), Vec(5, 3), Vec(5.4, 3.5), Vec(5.4, 9)}, no_relocalising());
   slam.predict(stay(1200000, 0.5, 0.01));
   // A wall between them, overlapping both, that nobody proposed.
   slam.observe_walls(scan(1200000, {observe(kOrigin, {5.2, 1}, {5.2, 6}, -1, false)}));
@@ -121,14 +125,9 @@ TEST(WallAssociation, TwoMapWallsInsideTheGateAreAnAmbiguity) {
 }
 
 TEST(WallAssociation, JointlyIncompatibleAssociationsAreNotAllUsed) {
-  WallSlamOptions o;
-  o.relocalise_sigma = 10;
-  WallSlam slam(std::make_unique<EkfBackend>(), o);
-  slam.start(kOrigin, 1e-6 * Eigen::Matrix3d::Identity());
   // Two parallel walls across x, ahead and behind.
-  slam.observe_walls(scan(1000000, {observe(kOrigin, {5, -3}, {5, 3}, -1, true),
-                                    observe(kOrigin, {-5, -3}, {-5, 3}, -1, true)}));
-  ASSERT_EQ(slam.walls().size(), 2u);
+  const std::array<Vec, 4> across{Vec(5, -3), Vec(5, 3), Vec(-5, -3), Vec(-5, 3)};
+  WallSlam slam = map_of(across, no_relocalising());
   slam.predict(stay(1200000, 0.3, 1e-4));
   // Each alone fits (the robot 0.6 m forward, or 0.6 m back: 2 sigma),
   // together they cannot: one pose does not explain both.
@@ -140,12 +139,9 @@ TEST(WallAssociation, JointlyIncompatibleAssociationsAreNotAllUsed) {
 
   // Without the joint test the first is applied and the second, gated
   // again against the state it would be applied to, no longer fits.
-  WallSlamOptions off = o;
+  WallSlamOptions off = no_relocalising();
   off.joint_compatibility = false;
-  WallSlam naive(std::make_unique<EkfBackend>(), off);
-  naive.start(kOrigin, 1e-6 * Eigen::Matrix3d::Identity());
-  naive.observe_walls(scan(1000000, {observe(kOrigin, {5, -3}, {5, 3}, -1, true),
-                                     observe(kOrigin, {-5, -3}, {-5, 3}, -1, true)}));
+  WallSlam naive = map_of(across, off);
   naive.predict(stay(1200000, 0.3, 1e-4));
   naive.observe_walls(scan(1200000, {ahead, behind}));
   EXPECT_EQ(naive.stats().joint_rejections, 0);
