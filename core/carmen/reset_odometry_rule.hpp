@@ -12,7 +12,7 @@
 //     already says, so nothing is lost.
 //  2. The zero reset: an odometry record exactly 0 0 0 with raw time 0 after
 //     the odometry had been elsewhere (a restarted base or a writer's
-//     placeholder). None of the shared logs has one; their leading runs of
+//     filler record). None of the shared logs has one; their leading runs of
 //     0 0 0 (csail, aces) are readings at standstill and are kept.
 
 #include <optional>
