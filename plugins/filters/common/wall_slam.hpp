@@ -145,7 +145,15 @@ class WallSlam {
     m.roll = roll_;
   }
 
-  struct Observation;  // one wall of a scan, prepared for the filter
+  // One wall of a scan, prepared for the filter.
+  struct Observation {
+    const core::msgs::wall_observation_t* msg = nullptr;
+    SensorGeometry geometry;
+    Eigen::Vector2d z;  // rho, alpha in the scan plane
+    Eigen::Matrix2d r;  // their covariance
+    Vec2 q[2];          // ends of the observed extent, scan plane
+    Vec2 world[2];      // where those ends are, from the current pose
+  };
   Observation prepare(const core::msgs::wall_observation_t& w, const SensorGeometry& geometry) const;
   // Mahalanobis distance of an observation from a map wall (nullopt: no overlap).
   std::optional<double> distance(const Observation& o, const MapWall& w);

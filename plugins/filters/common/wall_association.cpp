@@ -1,0 +1,158 @@
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+#include "wall_slam.hpp"
+#include "wallslam/geometry/angles.hpp"
+
+// How the walls of a scan are matched with the map, and when a match is
+// not to be trusted: the plausibility bounds, ambiguity, joint
+// compatibility, and the support an uncertain pose needs.
+
+namespace wallslam::filters {
+
+using geometry::angle_diff;
+
+std::optional<double> WallSlam::distance(const Observation& o, const MapWall& w) {
+  // Exact estimates (the compressed filter brings the points up first), so
+  // that both filters gate alike.
+  backend_->activate({w.p[0], w.p[1]});
+  const Eigen::Vector3d pose = backend_->pose();
+  const Vec2 p0 = backend_->point(w.p[0]), p1 = backend_->point(w.p[1]);
+  const WallPrediction pred = predict_wall(pose, p0, p1, o.geometry);
+  if (!pred.valid) return std::nullopt;
+  // The observed extent must lie on (or near) the map wall's extent.
+  const Vec2 t(-std::sin(o.z.y()), std::cos(o.z.y()));
+  const double m0 = t.dot(pred.image[0]), m1 = t.dot(pred.image[1]);
+  const double o0 = t.dot(o.q[0]), o1 = t.dot(o.q[1]);
+  const double gap = std::max(std::min(o0, o1) - std::max(m0, m1), std::min(m0, m1) - std::max(o0, o1));
+  if (gap > options_.association_overlap) return std::nullopt;
+  Eigen::Vector2d nu = o.z - pred.z;
+  nu.y() = angle_diff(o.z.y(), pred.z.y());
+  if (!plausible(nu)) return std::nullopt;
+  const Eigen::MatrixXd s = backend_->innovation_cov({w.p[0], w.p[1]}, pred.jacobian, o.r);
+  return nu.dot(s.inverse() * nu);
+}
+
+bool WallSlam::plausible(const Eigen::Vector2d& nu) const {
+  return std::abs(nu.x()) <= options_.max_innovation_m && std::abs(nu.y()) <= max_innovation_angle_;
+}
+
+WallDecision WallSlam::associate(const Observation& o, const std::vector<char>& taken) {
+  const int proposed = o.msg->map_id;
+  if (proposed >= 0 && proposed < static_cast<int>(walls_.size()) && !taken[static_cast<std::size_t>(proposed)]) {
+    const auto d = distance(o, walls_[static_cast<std::size_t>(proposed)]);
+    if (d && *d <= options_.gate_chi2) return {proposed};
+  }
+  // Nearest neighbour among the other walls around the observation.
+  const Vec2 middle = 0.5 * (o.world[0] + o.world[1]);
+  const double radius = 0.5 * (o.world[1] - o.world[0]).norm() + 10.0;
+  int best = -1, inside = 0;
+  double best_d = options_.gate_chi2;
+  for (int id : grid_.near(middle, radius)) {
+    if (id == proposed || taken[static_cast<std::size_t>(id)]) continue;
+    const auto d = distance(o, walls_[static_cast<std::size_t>(id)]);
+    if (!d || *d > options_.gate_chi2) continue;
+    ++inside;
+    if (*d <= best_d) {
+      best_d = *d;
+      best = id;
+    }
+  }
+  if (inside > 1 && options_.skip_ambiguous) {
+    ++stats_.ambiguous;
+    return {WallDecision::kSkip};
+  }
+  if (best >= 0) return {best};
+  if (o.msg->is_new_wall && (o.q[1] - o.q[0]).norm() >= options_.min_new_wall_length) return {WallDecision::kNew};
+  return {WallDecision::kSkip};
+}
+
+namespace {
+
+// The chi-square value at 99.9 % for `dof` degrees of freedom
+// (Wilson-Hilferty; within 1 % of the table from 2 dof on).
+double chi2_999(int dof) {
+  const double k = dof, z = 3.0902;
+  const double a = 2.0 / (9.0 * k);
+  return k * std::pow(1 - a + z * std::sqrt(a), 3);
+}
+
+std::vector<std::size_t> associated(const std::vector<WallDecision>& decisions) {
+  std::vector<std::size_t> used;
+  for (std::size_t i = 0; i < decisions.size(); ++i)
+    if (decisions[i].map_wall >= 0) used.push_back(i);
+  return used;
+}
+
+}  // namespace
+
+void WallSlam::check_joint_compatibility(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions) {
+  // Bounded: one observation dropped per round, at most one round per
+  // association.
+  for (std::vector<std::size_t> used = associated(decisions); used.size() >= 2; used = associated(decisions)) {
+    std::vector<int> ids;
+    for (std::size_t i : used)
+      for (int p : walls_[static_cast<std::size_t>(decisions[i].map_wall)].p)
+        if (std::find(ids.begin(), ids.end(), p) == ids.end()) ids.push_back(p);
+    backend_->activate(ids);
+    const Eigen::Vector3d pose = backend_->pose();
+    const Eigen::Index n = static_cast<Eigen::Index>(used.size());
+    Eigen::MatrixXd h = Eigen::MatrixXd::Zero(2 * n, 3 + 2 * static_cast<Eigen::Index>(ids.size()));
+    Eigen::MatrixXd r = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+    Eigen::VectorXd nu(2 * n), nis(n);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const Observation& o = obs[used[static_cast<std::size_t>(k)]];
+      const MapWall& w = walls_[static_cast<std::size_t>(decisions[used[static_cast<std::size_t>(k)]].map_wall)];
+      const WallPrediction pred = predict_wall(pose, backend_->point(w.p[0]), backend_->point(w.p[1]), o.geometry);
+      Eigen::Vector2d e = o.z - pred.z;
+      e.y() = angle_diff(o.z.y(), pred.z.y());
+      nu.segment<2>(2 * k) = e;
+      h.block<2, 3>(2 * k, 0) = pred.jacobian.leftCols<3>();
+      for (int end = 0; end < 2; ++end) {
+        const auto col = 3 + 2 * (std::find(ids.begin(), ids.end(), w.p[end]) - ids.begin());
+        h.block<2, 2>(2 * k, col) += pred.jacobian.block<2, 2>(0, 3 + 2 * end);
+      }
+      r.block<2, 2>(2 * k, 2 * k) = o.r;
+      const Eigen::MatrixXd s = backend_->innovation_cov({w.p[0], w.p[1]}, pred.jacobian, o.r);
+      nis(k) = e.dot(s.ldlt().solve(e));
+    }
+    const Eigen::MatrixXd s = backend_->innovation_cov(ids, h, r);
+    if (nu.dot(s.ldlt().solve(nu)) <= chi2_999(static_cast<int>(2 * n))) return;
+    Eigen::Index worst = 0;
+    nis.maxCoeff(&worst);
+    decisions[used[static_cast<std::size_t>(worst)]] = {WallDecision::kSkip};
+    ++stats_.joint_rejections;
+  }
+}
+
+bool WallSlam::relocalising() const {
+  const Eigen::Matrix3d p = backend_->pose_cov();
+  return std::sqrt(std::max(0.0, p(0, 0) + p(1, 1))) > options_.relocalise_sigma;
+}
+
+void WallSlam::require_support(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions) {
+  if (!relocalising()) return;
+  // Nor does it start walls: placed from a pose this uncertain they would
+  // cross the buildings once the pose is found again.
+  for (auto& d : decisions)
+    if (d.map_wall == WallDecision::kNew) {
+      d = {WallDecision::kSkip};
+      ++stats_.walls_held_back;
+    }
+  const std::vector<std::size_t> used = associated(decisions);
+  const double min_angle = geometry::deg2rad(options_.relocalise_min_angle_deg);
+  for (std::size_t a = 0; a < used.size(); ++a)
+    for (std::size_t b = a + 1; b < used.size(); ++b) {
+      // Lines: angles modulo pi.
+      const double d = std::abs(angle_diff(2 * obs[used[a]].z.y(), 2 * obs[used[b]].z.y())) / 2;
+      if (d >= min_angle) return;
+    }
+  if (used.empty()) return;
+  for (std::size_t i : used) decisions[i] = {WallDecision::kSkip};
+  ++stats_.unsupported_scans;
+}
+
+}  // namespace wallslam::filters
