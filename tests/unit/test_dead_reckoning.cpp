@@ -66,7 +66,11 @@ TEST(VerticalRate, RotatesIntoTheTrueVerticalNotTheBodyAxis) {
 }
 
 TEST(HeadingFusion, WeightGoesToOdometryStraightAndToInertialWhenTurning) {
-  const HeadingNoise n;
+  // A gyro noisier than the simulated one, so that straight driving trusts
+  // the odometry.
+  HeadingNoise n;
+  n.inertial_c0 = 1.0e-7;
+  n.inertial_c1 = 1.0e-5;
   const double dt = 0.2;
   const double straight = odometry_heading_variance(n, 0.16, 0.0005);
   const FusedHeading s = fuse_heading(0.0005, straight, 0.0, inertial_variance(n, dt));

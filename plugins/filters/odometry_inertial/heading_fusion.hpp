@@ -15,9 +15,12 @@
 
 namespace wallslam::filters {
 
+// The dead reckoning's heading and distance noise; every field is a
+// parameter of odometry_inertial (dead_reckoning_parameters.cpp), and these
+// defaults are the pipelines' (the simulated skid-steer robot and its gyro).
 struct HeadingNoise {
-  double inertial_c0 = 1.0e-7;     // rad^2
-  double inertial_c1 = 1.0e-5;     // rad^2 / s
+  double inertial_c0 = 3.45e-8;    // rad^2
+  double inertial_c1 = 4.95e-8;    // rad^2 / s
   double odometry_per_m = 4.0e-6;  // rad^2 / m   (h)
   double turn_sharp = 5.0e-3;      // rad          (f at small radii)
   double turn_straight = 1.0e-5;   // rad          (f at large radii)

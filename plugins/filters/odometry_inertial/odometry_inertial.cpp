@@ -7,6 +7,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "dead_reckoning_parameters.hpp"
 #include "heading_fusion.hpp"
 #include "inertial_integrator.hpp"
 #include "motion_model.hpp"
@@ -25,31 +26,8 @@ class OdometryInertial : public Node {
     PluginSpec s("odometry_inertial", PluginKind::Filter,
                  "Dead reckoning: odometry and inertial heading fused per scan, with pitch and roll, "
                  "publishing the motion between scans with its covariance");
-    s.choice("mode", "fused", {"fused", "odometry_only", "inertial_heading"},
-             "Heading source: weighted fusion, odometry only, or the inertial heading only");
-    s.param("lowpass_a", 0.6, "", "Low-pass weight a of the angular rates").range(0, 0.99);
-    s.param("delay_samples", 2, "samples", "Filtered rate stamped this many IMU samples earlier").range(0, 10);
-    s.param("inertial_c0", 3.45e-8, "rad^2", "Inertial heading variance: constant term");
-    s.param("inertial_c1", 4.95e-8, "rad^2/s", "Inertial heading variance per second");
-    s.param("odometry_per_m", 4.0e-6, "rad^2/m", "Odometry heading variance per metre driven");
-    s.param("turn_sharp", 5.0e-3, "rad", "Odometry heading variance per radian turned at radius <= radius_sharp");
-    s.param("turn_straight", 1.0e-5, "rad", "Odometry heading variance per radian turned at radius >= radius_straight");
-    s.param("radius_sharp", 0.5, "m", "Turning radius below which odometry heading is nearly useless").min(1e-3);
-    s.param("radius_straight", 20.0, "m", "Turning radius above which odometry heading is trusted").min(1e-3);
-    s.param("distance_per_m", 4.0e-4, "m^2/m", "Variance of the odometry distance per metre");
-    s.param("lateral_per_m", 1.0e-4, "m^2/m", "Variance of sideways slip per metre");
-    s.param("step_sigma_xy", 0.0, "m", "Translation noise (1 sigma, x and y) of every increment, moving or not").min(0);
-    s.param("step_sigma_theta_deg", 0.0, "deg", "Heading noise (1 sigma) of every increment, moving or not").min(0);
-    s.param("slope_correction", true, "", "Project odometry onto the horizontal and its turns onto the vertical with pitch/roll");
-    s.param("off_arc_motion", false, "",
-            "Also move by what the odometry reports beyond an arc (sideways steps): for odometry that is a pose "
-            "sequence of another estimator (logs), not for wheel encoders, which cannot see sideways motion");
-    s.param("imu_timeout", 0.3, "s", "No IMU sample for this long is an outage").min(0.01);
-    s.param("max_wait", 0.5, "s", "How long a scan waits for later samples before it is extrapolated").min(0);
-    s.param("odometry_gap", 0.3, "s", "Longer gaps between odometry readings are flagged").min(0.01);
-    s.param("initial_pose", std::vector<double>{0, 0, 0}, "m, m, rad", "Start of the published pose").size(3);
-    s.param("calibration_file", "", "",
-            "If set, write per-scan increments and their errors against the ground truth (CSV, output folder)");
+    dead_reckoning_params().declare(s);
+    heading_noise_params().declare(s);
     s.subscribes_port<msgs::odometry_t>("odometry", "Wheel odometry");
     s.subscribes_port<msgs::imu_t>("imu", "Inertial readings", false);
     s.subscribes_port<msgs::laser_scan_t>("scan", "Laser scans (their times are the update times)", false);
@@ -65,30 +43,21 @@ class OdometryInertial : public Node {
       : ctx_(ctx),
         motion_pub_(ctx.publisher<msgs::motion_t>("motion")),
         pose_pub_(ctx.publisher<msgs::pose_t>("pose")) {
-    const Params& p = ctx.params();
-    mode_ = p.get_string("mode");
-    noise_.inertial_c0 = p.get_double("inertial_c0");
-    noise_.inertial_c1 = p.get_double("inertial_c1");
-    noise_.odometry_per_m = p.get_double("odometry_per_m");
-    noise_.turn_sharp = p.get_double("turn_sharp");
-    noise_.turn_straight = p.get_double("turn_straight");
-    noise_.radius_sharp = p.get_double("radius_sharp");
-    noise_.radius_straight = p.get_double("radius_straight");
-    noise_.distance_per_m = p.get_double("distance_per_m");
-    noise_.lateral_per_m = p.get_double("lateral_per_m");
-    step_var_xy_ = std::pow(p.get_double("step_sigma_xy"), 2);
-    step_var_theta_ = std::pow(geometry::deg2rad(p.get_double("step_sigma_theta_deg")), 2);
-    slope_correction_ = p.get_bool("slope_correction");
-    off_arc_motion_ = p.get_bool("off_arc_motion");
-    imu_timeout_us_ = static_cast<int64_t>(p.get_double("imu_timeout") * 1e6);
-    max_wait_us_ = static_cast<int64_t>(p.get_double("max_wait") * 1e6);
-    odometry_gap_s_ = p.get_double("odometry_gap");
-    const auto& init = p.get_doubles("initial_pose");
-    pose_ = {init[0], init[1], init[2]};
+    const DeadReckoningOptions o = dead_reckoning_params().read(ctx.params());
+    noise_ = heading_noise_params().read(ctx.params());
+    mode_ = o.mode;
+    step_var_xy_ = std::pow(o.step_sigma_xy, 2);
+    step_var_theta_ = std::pow(geometry::deg2rad(o.step_sigma_theta_deg), 2);
+    slope_correction_ = o.slope_correction;
+    off_arc_motion_ = o.off_arc_motion;
+    imu_timeout_us_ = static_cast<int64_t>(o.imu_timeout * 1e6);
+    max_wait_us_ = static_cast<int64_t>(o.max_wait * 1e6);
+    odometry_gap_s_ = o.odometry_gap;
+    pose_ = {o.initial_pose[0], o.initial_pose[1], o.initial_pose[2]};
     imu_wired_ = ctx.subscribes("imu");
-    integrator_ = InertialIntegrator({p.get_double("lowpass_a"), static_cast<int>(p.get_int("delay_samples"))});
-    if (!p.get_string("calibration_file").empty()) {
-      calibration_out_ = std::make_unique<io::AtomicOutput>(ctx.output_dir() / p.get_string("calibration_file"));
+    integrator_ = InertialIntegrator({o.lowpass_a, o.delay_samples});
+    if (!o.calibration_file.empty()) {
+      calibration_out_ = std::make_unique<io::AtomicOutput>(ctx.output_dir() / o.calibration_file);
       calibration_.open(calibration_out_->temp_path());
       calibration_ << "t,dt,distance,radius,dtheta_odometry,dtheta_inertial,dtheta,weight,var_odometry,"
                       "var_inertial,var_dtheta,dtheta_true\n";
@@ -181,12 +150,12 @@ class OdometryInertial : public Node {
   // IMU if there is one (a log without one is not waited for any more).
   bool covered_at_end(int64_t t) const {
     if (odometry_.empty() || odometry_.newest_utime() < t) return false;
-    if (!imu_wired_ || mode_ == "odometry_only" || !imu_seen()) return true;
+    if (!imu_wired_ || mode_ == HeadingSource::OdometryOnly || !imu_seen()) return true;
     return !integrator_.empty() && integrator_.newest_utime() >= t;
   }
 
   bool imu_covers(int64_t t) const {
-    if (!imu_wired_ || mode_ == "odometry_only") return true;
+    if (!imu_wired_ || mode_ == HeadingSource::OdometryOnly) return true;
     // A log without an inertial unit: odometry only, after a short wait.
     if (!imu_seen()) return newest_data_ - t > imu_timeout_us_;
     if (!integrator_.empty() && integrator_.newest_utime() >= t) return true;
@@ -273,12 +242,12 @@ class OdometryInertial : public Node {
     }
     const double var_inertial = inertial_variance(noise_, dt);
     const std::optional<double> dtheta_i =
-        (mode_ == "odometry_only" || !imu_wired_) ? std::nullopt : inertial_increment(t0, t, &extrapolated);
+        (mode_ == HeadingSource::OdometryOnly || !imu_wired_) ? std::nullopt : inertial_increment(t0, t, &extrapolated);
     FusedHeading h{dtheta_o, var_odometry, 1.0};
     if (dtheta_i) {
-      if (mode_ == "fused") h = fuse_heading(dtheta_o, var_odometry, *dtheta_i, var_inertial);
-      else if (mode_ == "inertial_heading") h = {*dtheta_i, var_inertial, 0.0};
-    } else if (imu_wired_ && imu_seen() && mode_ != "odometry_only") {
+      if (mode_ == HeadingSource::Fused) h = fuse_heading(dtheta_o, var_odometry, *dtheta_i, var_inertial);
+      else if (mode_ == HeadingSource::InertialHeading) h = {*dtheta_i, var_inertial, 0.0};
+    } else if (imu_wired_ && imu_seen() && mode_ != HeadingSource::OdometryOnly) {
       out.flags |= msgs::motion_t::FLAG_IMU_OUTAGE;
       ++imu_outage_scans_;
     }
@@ -364,7 +333,7 @@ class OdometryInertial : public Node {
   NodeContext& ctx_;
   Publisher<msgs::motion_t> motion_pub_;
   Publisher<msgs::pose_t> pose_pub_;
-  std::string mode_;
+  HeadingSource mode_ = HeadingSource::Fused;
   HeadingNoise noise_;
   bool slope_correction_ = true, off_arc_motion_ = false, imu_wired_ = false;
   int64_t imu_timeout_us_ = 0, max_wait_us_ = 0;

@@ -1,0 +1,62 @@
+#include "dead_reckoning_parameters.hpp"
+
+namespace wallslam::filters {
+
+const core::ParamTable<DeadReckoningOptions>& dead_reckoning_params() {
+  using O = DeadReckoningOptions;
+  static const auto table =
+      core::ParamTable<O>()
+          .choice("mode", &O::mode,
+                  {{"fused", HeadingSource::Fused},
+                   {"odometry_only", HeadingSource::OdometryOnly},
+                   {"inertial_heading", HeadingSource::InertialHeading}},
+                  "Heading source: weighted fusion, odometry only, or the inertial heading only")
+          .add("lowpass_a", &O::lowpass_a, "", "Low-pass weight a of the angular rates")
+          .range(0, 0.99)
+          .add("delay_samples", &O::delay_samples, "samples", "Filtered rate stamped this many IMU samples earlier")
+          .range(0, 10)
+          .add("step_sigma_xy", &O::step_sigma_xy, "m",
+               "Translation noise (1 sigma, x and y) of every increment, moving or not")
+          .min(0)
+          .add("step_sigma_theta_deg", &O::step_sigma_theta_deg, "deg",
+               "Heading noise (1 sigma) of every increment, moving or not")
+          .min(0)
+          .add("slope_correction", &O::slope_correction, "",
+               "Project odometry onto the horizontal and its turns onto the vertical with pitch/roll")
+          .add("off_arc_motion", &O::off_arc_motion, "",
+               "Also move by what the odometry reports beyond an arc (sideways steps): for odometry that is a pose "
+               "sequence of another estimator (logs), not for wheel encoders, which cannot see sideways motion")
+          .add("imu_timeout", &O::imu_timeout, "s", "No IMU sample for this long is an outage")
+          .min(0.01)
+          .add("max_wait", &O::max_wait, "s", "How long a scan waits for later samples before it is extrapolated")
+          .min(0)
+          .add("odometry_gap", &O::odometry_gap, "s", "Longer gaps between odometry readings are flagged")
+          .min(0.01)
+          .add("initial_pose", &O::initial_pose, "m, m, rad", "Start of the published pose")
+          .size(3)
+          .add("calibration_file", &O::calibration_file, "",
+               "If set, write per-scan increments and their errors against the ground truth (CSV, output folder)");
+  return table;
+}
+
+const core::ParamTable<HeadingNoise>& heading_noise_params() {
+  using N = HeadingNoise;
+  static const auto table =
+      core::ParamTable<N>()
+          .add("inertial_c0", &N::inertial_c0, "rad^2", "Inertial heading variance: constant term")
+          .add("inertial_c1", &N::inertial_c1, "rad^2/s", "Inertial heading variance per second")
+          .add("odometry_per_m", &N::odometry_per_m, "rad^2/m", "Odometry heading variance per metre driven")
+          .add("turn_sharp", &N::turn_sharp, "rad",
+               "Odometry heading variance per radian turned at radius <= radius_sharp")
+          .add("turn_straight", &N::turn_straight, "rad",
+               "Odometry heading variance per radian turned at radius >= radius_straight")
+          .add("radius_sharp", &N::radius_sharp, "m", "Turning radius below which odometry heading is nearly useless")
+          .min(1e-3)
+          .add("radius_straight", &N::radius_straight, "m", "Turning radius above which odometry heading is trusted")
+          .min(1e-3)
+          .add("distance_per_m", &N::distance_per_m, "m^2/m", "Variance of the odometry distance per metre")
+          .add("lateral_per_m", &N::lateral_per_m, "m^2/m", "Variance of sideways slip per metre");
+  return table;
+}
+
+}  // namespace wallslam::filters
