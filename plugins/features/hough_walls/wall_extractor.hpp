@@ -16,11 +16,13 @@
 #include <vector>
 
 #include "hough.hpp"
+#include "wallslam/geometry/angles.hpp"
 #include "segments.hpp"
 #include "wallslam/geometry/pose2.hpp"
 
 namespace wallslam::features {
 
+// The defaults are the hough_walls plugin's (its angles in degrees).
 struct ExtractorOptions {
   HoughOptions hough;
   SegmentOptions segment;
@@ -45,12 +47,12 @@ struct ExtractorOptions {
   int confirm_window = 12;       // sightings remembered for the test
   double confirm_rho = 0.10;     // m, spread of the world-frame line over the track
   double confirm_rho_per_m = 0.03;  // m per m travelled over the track, on top
-  double confirm_alpha = 0.05;   // rad
+  double confirm_alpha = geometry::deg2rad(3.0);  // rad
   // Searches for known walls
   double track_rho_window = 0.3;   // m
-  double track_alpha_window = 0.07;// rad
+  double track_alpha_window = geometry::deg2rad(4.0);  // rad
   double map_rho_window = 0.4;     // m (plus the prior's uncertainty)
-  double map_alpha_window = 0.09;  // rad
+  double map_alpha_window = geometry::deg2rad(5.0);    // rad
   int window_margin = 4;           // beams beyond the expected extent
   double min_observed_length = 0.5;// m
   int min_observed_points = 4;
