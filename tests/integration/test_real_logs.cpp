@@ -95,7 +95,7 @@ TEST(RealLogs, EverySharedCarmenLogImportsWithItsRepairsReported) {
 TEST(RealLogs, TheSameSeedGivesTheSameBytesAndAnotherSeedOtherOdometry) {
   if (!fs::exists(carmen_log("orebro"))) GTEST_SKIP() << "no shared datasets folder next to the project";
   TempDir dir("import_seed");
-  for (const std::string& run : {"a", "b", "c"}) {
+  for (const std::string run : {"a", "b", "c"}) {
     const std::string seed = run == "c" ? "2" : "1";
     const auto r = run_cli({"import-carmen", carmen_log("orebro").string(), "-o", (dir / (run + ".rawlog")).string(),
                             "--odometry-noise", "standard", "--seed", seed});
