@@ -12,18 +12,20 @@
 #include <vector>
 
 #include "scan_points.hpp"
+#include "wallslam/geometry/angles.hpp"
 #include "wallslam/messages.hpp"
 
 namespace wallslam::features {
 
+// The defaults are the wall_endpoints plugin's (its angles in degrees).
 struct EndpointOptions {
   double depth_jump = 0.5;          // m behind the line's extension
   double corner_distance = 0.4;     // m
-  double corner_min_angle = 0.5;    // rad between two walls meeting at a corner
-  double max_incidence = 1.31;      // rad (75 deg) between beam and wall normal
+  double corner_min_angle = geometry::deg2rad(30.0);  // rad between two walls meeting at a corner
+  double max_incidence = geometry::deg2rad(75.0);     // rad between beam and wall normal
   double max_range_fraction = 0.9;  // of the laser's range
   int skip_invalid = 2;             // invalid beams skipped past an end
-  double bearing_noise = 0.0025;    // rad, 1-sigma floor of an end's bearing
+  double bearing_noise = geometry::deg2rad(0.15);     // rad, 1-sigma floor of an end's bearing
   // A free end is trusted only where the beam meets the wall between the
   // ground under the robot and this height above it: higher up (or below the
   // robot's ground, looking down from a rise) the tilted scan plane may just
