@@ -37,6 +37,9 @@ nodes:
     publishes: { walls: WALL_OBS }
   - name: slam
     plugin: ${FILTER|cekf}
+    # Logs of unknown sites: walls shorter than 2 m are too often clutter
+    # (cupboards, doors, parked things) to anchor the map with.
+    params: { min_new_wall_length: 2.0 }
     subscribes: { motion: MOTION, walls: WALL_OBS }
     publishes: { prior: PRIOR, pose: POSE, map: MAP }
   - name: trajectory
