@@ -21,6 +21,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -31,32 +32,17 @@ namespace wallslam::core {
 template <class Options>
 class ParamTable {
  public:
-  ParamTable& add(const std::string& name, double Options::*field, const std::string& unit, const std::string& doc) {
-    return bind(name, [=](PluginSpec& s, const Options& d) { return s.param(name, d.*field, unit, doc); },
-                [=](const Params& p, Options& o) { o.*field = p.get_double(name); });
-  }
-  ParamTable& add(const std::string& name, int Options::*field, const std::string& unit, const std::string& doc) {
-    return bind(name, [=](PluginSpec& s, const Options& d) { return s.param(name, d.*field, unit, doc); },
-                [=](const Params& p, Options& o) { o.*field = static_cast<int>(p.get_int(name)); });
-  }
-  ParamTable& add(const std::string& name, bool Options::*field, const std::string& unit, const std::string& doc) {
-    return bind(name, [=](PluginSpec& s, const Options& d) { return s.param(name, d.*field, unit, doc); },
-                [=](const Params& p, Options& o) { o.*field = p.get_bool(name); });
-  }
-  ParamTable& add(const std::string& name, std::string Options::*field, const std::string& unit,
-                  const std::string& doc) {
-    return bind(name, [=](PluginSpec& s, const Options& d) { return s.param(name, (d.*field).c_str(), unit, doc); },
-                [=](const Params& p, Options& o) { o.*field = p.get_string(name); });
+  // A parameter of the field's type: double, int, bool, std::string or
+  // std::vector<double>.
+  template <class T>
+  ParamTable& add(const std::string& name, T Options::*field, const std::string& unit, const std::string& doc) {
+    return bind(name, [=](PluginSpec& s, const Options& d) { return s.param(name, spec_value(d.*field), unit, doc); },
+                [=](const Params& p, Options& o) { o.*field = read_value<T>(p, name); });
   }
   // A string naming an input file (resolved like PluginSpec::path).
   ParamTable& path(const std::string& name, std::string Options::*field, const std::string& doc) {
     return bind(name, [=](PluginSpec& s, const Options& d) { return s.path(name, d.*field, doc); },
                 [=](const Params& p, Options& o) { o.*field = p.get_string(name); });
-  }
-  ParamTable& add(const std::string& name, std::vector<double> Options::*field, const std::string& unit,
-                  const std::string& doc) {
-    return bind(name, [=](PluginSpec& s, const Options& d) { return s.param(name, d.*field, unit, doc); },
-                [=](const Params& p, Options& o) { o.*field = p.get_doubles(name); });
   }
   // A string parameter restricted to the names of an enumeration's values.
   template <class Enum>
@@ -124,6 +110,23 @@ class ParamTable {
     if (entries_.empty()) throw std::logic_error("parameter table: a refinement before any parameter");
     entries_.back().refinements.push_back(std::move(r));
     return *this;
+  }
+
+  // The default as PluginSpec::param takes it (strings as C strings).
+  template <class T>
+  static const T& spec_value(const T& v) { return v; }
+  static const char* spec_value(const std::string& v) { return v.c_str(); }
+
+  template <class T>
+  static T read_value(const Params& p, const std::string& name) {
+    if constexpr (std::is_same_v<T, double>) return p.get_double(name);
+    else if constexpr (std::is_same_v<T, int>) return static_cast<int>(p.get_int(name));
+    else if constexpr (std::is_same_v<T, bool>) return p.get_bool(name);
+    else if constexpr (std::is_same_v<T, std::string>) return p.get_string(name);
+    else {
+      static_assert(std::is_same_v<T, std::vector<double>>, "ParamTable: no parameter type for this field");
+      return p.get_doubles(name);
+    }
   }
 
   template <class Enum>

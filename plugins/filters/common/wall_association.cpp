@@ -128,10 +128,7 @@ void WallSlam::check_joint_compatibility(const std::vector<Observation>& obs, st
   }
 }
 
-bool WallSlam::relocalising() const {
-  const Eigen::Matrix3d p = backend_->pose_cov();
-  return std::sqrt(std::max(0.0, p(0, 0) + p(1, 1))) > options_.relocalise_sigma;
-}
+bool WallSlam::relocalising() const { return position_sigma() > options_.relocalise_sigma; }
 
 void WallSlam::require_support(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions) {
   if (!relocalising()) return;

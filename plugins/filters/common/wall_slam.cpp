@@ -31,10 +31,12 @@ void WallSlam::predict(const msgs::motion_t& m) {
   ++stats_.predictions;
 }
 
-bool WallSlam::lost() const {
+double WallSlam::position_sigma() const {
   const Eigen::Matrix3d p = backend_->pose_cov();
-  return std::sqrt(std::max(0.0, p(0, 0) + p(1, 1))) > options_.lost_sigma;
+  return std::sqrt(std::max(0.0, p(0, 0) + p(1, 1)));
 }
+
+bool WallSlam::lost() const { return position_sigma() > options_.lost_sigma; }
 
 WallSlam::Observation WallSlam::prepare(const msgs::wall_observation_t& w, const SensorGeometry& g) const {
   Observation o;

@@ -126,6 +126,8 @@ class WallSlam {
   const std::vector<MapWall>& walls() const { return walls_; }
   const WallSlamStats& stats() const { return stats_; }
   bool lost() const;
+  // m: sqrt of the position variance's trace.
+  double position_sigma() const;
   // The pose is too uncertain to tell one wall from another (relocalise_sigma).
   bool relocalising() const;
 

@@ -145,17 +145,19 @@ class OdometryInertial : public Node {
   }
 
   bool imu_seen() const { return last_imu_ != 0; }
+  // No IMU wired, or its heading not wanted: never waited for.
+  bool imu_unused() const { return !imu_wired_ || mode_ == HeadingSource::OdometryOnly; }
 
   // At the end of the data: the odometry reaches the scan, and so does the
   // IMU if there is one (a log without one is not waited for any more).
   bool covered_at_end(int64_t t) const {
     if (odometry_.empty() || odometry_.newest_utime() < t) return false;
-    if (!imu_wired_ || mode_ == HeadingSource::OdometryOnly || !imu_seen()) return true;
+    if (imu_unused() || !imu_seen()) return true;
     return !integrator_.empty() && integrator_.newest_utime() >= t;
   }
 
   bool imu_covers(int64_t t) const {
-    if (!imu_wired_ || mode_ == HeadingSource::OdometryOnly) return true;
+    if (imu_unused()) return true;
     // A log without an inertial unit: odometry only, after a short wait.
     if (!imu_seen()) return newest_data_ - t > imu_timeout_us_;
     if (!integrator_.empty() && integrator_.newest_utime() >= t) return true;
@@ -242,7 +244,7 @@ class OdometryInertial : public Node {
     }
     const double var_inertial = inertial_variance(noise_, dt);
     const std::optional<double> dtheta_i =
-        (mode_ == HeadingSource::OdometryOnly || !imu_wired_) ? std::nullopt : inertial_increment(t0, t, &extrapolated);
+        imu_unused() ? std::nullopt : inertial_increment(t0, t, &extrapolated);
     FusedHeading h{dtheta_o, var_odometry, 1.0};
     if (dtheta_i) {
       if (mode_ == HeadingSource::Fused) h = fuse_heading(dtheta_o, var_odometry, *dtheta_i, var_inertial);
