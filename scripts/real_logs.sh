@@ -77,13 +77,15 @@ done
 
 # Medians per log over the seeds.
 median() { sort -g | awk '{v[NR]=$1} END {if (NR==0) print "-"; else if (NR%2) print v[(NR+1)/2]; else print (v[NR/2]+v[NR/2+1])/2}'; }
+# "k of n": the runs of a log whose wall SLAM exited non-zero (it failed and said why in runs.log).
+failed_runs() { awk -F, -v n="$1" 'NR>1 && $1==n {t++; if ($9!=0) f++} END {printf "%d of %d", f, t}' "$SUMMARY"; }
 column_of() { awk -F, -v n="$1" -v c="$2" 'NR>1 && $1==n && $c!="" {print $c}' "$SUMMARY"; }
 {
-  echo "| log | scans | dead reckoning ATE | wall SLAM ATE | ICP-SLAM ATE | wall SLAM time | ICP-SLAM time |"
-  echo "| --- | --- | --- | --- | --- | --- | --- |"
+  echo "| log | scans | dead reckoning ATE | wall SLAM ATE | ICP-SLAM ATE | wall SLAM time | ICP-SLAM time | wall SLAM runs failed |"
+  echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
   for name in $(awk -F, 'NR>1 {print $1}' "$SUMMARY" | uniq); do
     fmt() { local v; v=$(median); [ "$v" = "-" ] && echo "-" || printf "$1" "$v"; }
-    echo "| $name | $(column_of "$name" 3 | head -n 1) | $(column_of "$name" 4 | fmt '%.2f m') | $(column_of "$name" 5 | fmt '%.2f m') | $(column_of "$name" 6 | fmt '%.2f m') | $(column_of "$name" 7 | fmt '%.1f s') | $(column_of "$name" 8 | fmt '%.1f s') |"
+    echo "| $name | $(column_of "$name" 3 | head -n 1) | $(column_of "$name" 4 | fmt '%.2f m') | $(column_of "$name" 5 | fmt '%.2f m') | $(column_of "$name" 6 | fmt '%.2f m') | $(column_of "$name" 7 | fmt '%.1f s') | $(column_of "$name" 8 | fmt '%.1f s') | $(failed_runs "$name") |"
   done
 } > "$OUT/table.md"
 cat "$OUT/table.md"

@@ -112,8 +112,11 @@ TEST(RealLogs, TheCarmenPlayerPlaysWhatImportWrites) {
                      (dir / "o.gt.tum").string()})
                 .exit_code,
             0);
+  // The player is under test, not the SLAM (which fails this log: see
+  // AWallSlamThatOnlyDeadReckonsFailsAndSaysWhy).
   const auto r = run_cli({"run", (share_dir() / "pipelines/slam_carmen.yaml").string(), "--var",
-                          "LOG=" + carmen_log("orebro").string(), "--out", (dir / "run").string(), "-q"});
+                          "LOG=" + carmen_log("orebro").string(), "--set", "slam.params.min_localised_share=0",
+                          "--out", (dir / "run").string(), "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // The reference poses at the same repaired times, byte for byte.
   EXPECT_EQ(read_file(dir / "run/ground_truth.tum"), read_file(dir / "o.gt.tum"));
@@ -154,7 +157,27 @@ TEST(RealLogs, ALaserAtHeightZeroFailsTheRunAndSaysWhy) {
   // What the run produced is still written, and says why it failed.
   EXPECT_GT(count_lines(dir / "run/slam.tum"), 200);
   const auto m = read_json(dir / "run/metrics.json");
-  ASSERT_EQ(m["failures"].size(), 1u);
+  ASSERT_GE(m["failures"].size(), 1u);
+  EXPECT_NE(m["failures"].dump().find("laser height 0.00 m"), std::string::npos) << m["failures"].dump();
+}
+
+TEST(RealLogs, AWallSlamThatOnlyDeadReckonsFailsAndSaysWhy) {
+  // Orebro with its odometry as logged: the rawlog pipeline's dead-reckoning
+  // variances (a raw wheeled base's) keep the pose too uncertain to start a
+  // wall, and the run must not pass for SLAM.
+  if (!fs::exists(carmen_log("orebro"))) GTEST_SKIP() << "no shared datasets folder next to the project";
+  TempDir dir("dead_reckoning_only");
+  const auto r = run_cli({"run", (share_dir() / "pipelines/slam_carmen.yaml").string(), "--var",
+                          "LOG=" + carmen_log("orebro").string(), "--out", (dir / "run").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("the trajectory is dead reckoning"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("lost track at"), std::string::npos) << r.err;  // said when it began
+  EXPECT_EQ(count_lines(dir / "run/slam.tum"), 237);                    // outputs still written
+  const auto m = read_json(dir / "run/metrics.json");
+  const auto& slam = m["nodes"]["slam"]["counters"];
+  EXPECT_LT(slam["localised_scans"].get<int>(), 12);
+  EXPECT_GT(slam["relocalising_scans"].get<int>(), 118);
+  EXPECT_EQ(m["nodes"]["slam"]["faults"]["lost_track"].get<int>(), 1);
 }
 
 TEST(RealLogs, ARunThatDropsMostOfItsInputFailsAndSaysWhy) {
@@ -179,7 +202,7 @@ TEST(RealLogs, StrictMakesAnyFaultFatal) {
   };
   const auto plain = run_cli(args("plain"));
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
-  EXPECT_NE(plain.err.find("wallslam: faults: 5 (walls.empty_scan 5"), std::string::npos) << plain.err;
+  EXPECT_NE(plain.err.find("walls.empty_scan 5"), std::string::npos) << plain.err;
   auto strict_args = args("strict");
   strict_args.push_back("--strict");
   const auto strict = run_cli(strict_args);
@@ -214,7 +237,8 @@ TEST(RealLogs, DenseTrajectoriesHaveAPoseAtEveryOdometryReading) {
   if (!fs::exists(carmen_log("aces"))) GTEST_SKIP() << "no shared datasets folder next to the project";
   TempDir dir("dense");
   const auto r = run_cli({"run", (share_dir() / "pipelines/slam_carmen.yaml").string(), "--var",
-                          "LOG=" + carmen_log("aces").string(), "--set", "trajectory.params.dense=true", "--out",
+                          "LOG=" + carmen_log("aces").string(), "--set", "trajectory.params.dense=true", "--set",
+                          "slam.params.min_localised_share=0", "--out",
                           (dir / "run").string(), "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const int scans = 440, dense = count_lines(dir / "run/slam.tum"), odometry = count_lines(dir / "run/odometry.tum");

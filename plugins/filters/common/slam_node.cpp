@@ -17,6 +17,7 @@ void add_slam_node_interface(PluginSpec& s) {
   slam_node_params().declare(s);
   GroundTruthAnchor::declare(s, "initial_pose");
   heading_bias_params().declare(s);
+  slam_health_params().declare(s);
   s.subscribes_port<msgs::motion_t>("motion", "Dead-reckoned motion between scans, with tilt");
   s.subscribes_port<msgs::wall_observations_t>("walls", "Walls found in each scan", false);
   s.subscribes_port<msgs::landmark_observations_t>("landmarks", "Range-bearing point landmarks", false);
@@ -33,7 +34,8 @@ SlamNode::SlamNode(core::NodeContext& ctx, const BackendFactory& make_backend)
       map_pub_(ctx.publisher<msgs::map_t>("map")),
       anchor_(ctx),
       options_(slam_node_params().read(ctx.params())),
-      heading_bias_(heading_bias_params().read(ctx.params())) {
+      heading_bias_(heading_bias_params().read(ctx.params())),
+      health_(slam_health_params().read(ctx.params())) {
   const core::Params& p = ctx.params();
   std::unique_ptr<FilterBackend> backend = make_backend();
   backend->set_health_report([&ctx](const std::string& what) { ctx.metrics().fault("covariance", what); });
@@ -137,8 +139,21 @@ void SlamNode::end_scan(int64_t utime) {
   learn_heading_bias();
   pose_pub_.publish(slam_->pose_message(utime));
   ++scans_;
+  judge_scan(utime);
   after_scan(utime);
   if (options_.map_every > 0 && scans_ % options_.map_every == 0) publish_map(utime);
+}
+
+void SlamNode::judge_scan(int64_t utime) {
+  const WallSlamStats& st = slam_->stats();
+  const int64_t updates = st.wall_updates + st.endpoint_updates + st.landmark_updates;
+  ScanOutcome scan;
+  scan.utime = utime;
+  scan.localised = updates > updates_;
+  scan.relocalising = slam_->relocalising();
+  scan.position_sigma = slam_->position_sigma();
+  updates_ = updates;
+  if (auto lost = health_.after_scan(scan, slam_->options().relocalise_sigma)) ctx_.metrics().fault("lost_track", *lost);
 }
 
 void SlamNode::global_update(const std::string& reason) {
@@ -187,6 +202,7 @@ void SlamNode::finish() {
   if (st.wall_updates > 0) m.set("wall_nis_mean", st.wall_nis_sum / static_cast<double>(st.wall_updates));
   if (heading_bias_.enabled()) m.set("heading_bias_deg_h", geometry::rad2deg(heading_bias_.bias()) * 3600);
   backend_metrics(m);
+  health_.report(st, slam_->walls().size(), m);
 }
 
 }  // namespace wallslam::filters

@@ -49,6 +49,7 @@ class SlamNode : public core::Node {
   void on_landmarks(const core::msgs::landmark_observations_t& l);
   void apply_waiting_landmarks();
   void end_scan(int64_t utime);
+  void judge_scan(int64_t utime);
   void publish_map(int64_t utime);
   void write_trace(const UpdateRecord& r);
 
@@ -64,6 +65,8 @@ class SlamNode : public core::Node {
   GroundTruthAnchor anchor_;
   SlamNodeOptions options_;
   HeadingBiasObserver heading_bias_;
+  SlamHealth health_;
+  int64_t updates_ = 0;  // measurement updates applied before the current scan
   // The scan being processed: its interval, the odometry's share of its
   // turn, and the heading right after its prediction.
   struct ScanTurn {

@@ -95,4 +95,15 @@ const core::ParamTable<SlamNodeOptions>& slam_node_params() {
   return table;
 }
 
+const core::ParamTable<SlamHealthOptions>& slam_health_params() {
+  using H = SlamHealthOptions;
+  static const auto table =
+      core::ParamTable<H>()
+          .add("min_localised_share", &H::min_localised_share, "",
+               "The run fails when fewer than this share of its scans (of at least 50) were updated by a "
+               "measurement: its trajectory is dead reckoning (0: never fails)")
+          .range(0, 1);
+  return table;
+}
+
 }  // namespace wallslam::filters

@@ -2,12 +2,14 @@
 // The SLAM filters' parameters, each declared once and bound to the field
 // of the options struct that holds its default: the wall-SLAM front end
 // (WallSlamOptions), the heading-bias learning (HeadingBiasOptions) and the
-// node's own start and output settings (SlamNodeOptions).
+// node's own start and output settings (SlamNodeOptions) and what it
+// calls a failed run (SlamHealthOptions).
 
 #include <string>
 #include <vector>
 
 #include "heading_bias_observer.hpp"
+#include "slam_health.hpp"
 #include "wall_slam.hpp"
 #include "wallslam/param_table.hpp"
 
@@ -23,5 +25,6 @@ struct SlamNodeOptions {
 const core::ParamTable<WallSlamOptions>& wall_slam_params();
 const core::ParamTable<HeadingBiasOptions>& heading_bias_params();
 const core::ParamTable<SlamNodeOptions>& slam_node_params();
+const core::ParamTable<SlamHealthOptions>& slam_health_params();
 
 }  // namespace wallslam::filters

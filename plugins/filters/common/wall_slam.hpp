@@ -125,6 +125,7 @@ class WallSlam {
   const FilterBackend& backend() const { return *backend_; }
   const std::vector<MapWall>& walls() const { return walls_; }
   const WallSlamStats& stats() const { return stats_; }
+  const WallSlamOptions& options() const { return options_; }
   bool lost() const;
   // m: sqrt of the position variance's trace.
   double position_sigma() const;
