@@ -154,6 +154,23 @@ TEST(OdometryBuffer, InterpolatesDropsOldAndMeasuresGaps) {
   EXPECT_NEAR(b.largest_gap(100000, 600000), 0.5, 1e-12);
 }
 
+TEST(OdometryBuffer, AScanInsideAGapKnowsTheMotionItsPoseIsInterpolatedFrom) {
+  OdometryBuffer b;
+  EXPECT_TRUE(b.add(0, {0, 0, 0}));
+  EXPECT_TRUE(b.add(100000, {0.1, 0, 0}));
+  EXPECT_TRUE(b.add(600000, {1.1, 0, 0.4}));  // half a second without readings
+  EXPECT_TRUE(b.add(700000, {1.2, 0, 0.4}));
+  const auto g = b.inside_gap(225000, 0.3);
+  ASSERT_TRUE(g);
+  EXPECT_NEAR(g->fraction, 0.25, 1e-12);
+  EXPECT_NEAR(g->distance, 1.0, 1e-12);  // all of the gap's motion is in the reading after it
+  EXPECT_NEAR(g->turn, 0.4, 1e-12);
+  EXPECT_FALSE(b.inside_gap(600000, 0.3));  // at a reading: nothing interpolated
+  EXPECT_FALSE(b.inside_gap(50000, 0.3));   // between readings closer than the gap threshold
+  EXPECT_FALSE(b.inside_gap(225000, 0.6));  // a gap shorter than the threshold is none
+  EXPECT_FALSE(b.inside_gap(800000, 0.3));  // past the readings
+}
+
 TEST(ArcMotion, WhatTheOdometryReportsBeyondAnArcIsKept) {
   // Encoders along an arc: nothing beyond it.
   const ArcMotion arc = arc_motion(1.0, 0.3, 0, 0, 0);

@@ -45,6 +45,19 @@ double OdometryBuffer::largest_gap(int64_t t0, int64_t t1) const {
   return gap;
 }
 
+std::optional<OdometryBuffer::GapPosition> OdometryBuffer::inside_gap(int64_t utime, double min_gap_s) const {
+  if (readings_.empty() || utime <= readings_.front().utime || utime >= readings_.back().utime) return std::nullopt;
+  const auto hi = std::lower_bound(readings_.begin(), readings_.end(), utime,
+                                   [](const OdometryReading& r, int64_t t) { return r.utime < t; });
+  const auto lo = hi - 1;
+  if (hi->utime == utime || (hi->utime - lo->utime) * 1e-6 <= min_gap_s) return std::nullopt;
+  GapPosition g;
+  g.fraction = double(utime - lo->utime) / double(hi->utime - lo->utime);
+  g.distance = std::abs(hi->path - lo->path);
+  g.turn = std::abs(geometry::angle_diff(hi->pose.theta, lo->pose.theta));
+  return g;
+}
+
 void OdometryBuffer::prune_before(int64_t utime) {
   while (readings_.size() > 2 && readings_[1].utime < utime) readings_.pop_front();
 }

@@ -29,6 +29,15 @@ class OdometryBuffer {
   const OdometryReading& newest() const { return readings_.back(); }
   // Longest time between consecutive readings within [t0, t1] (s).
   double largest_gap(int64_t t0, int64_t t1) const;
+  // Where `utime` lies strictly between two readings more than `min_gap_s`
+  // apart: the share of that gap before it and the motion over the gap.
+  // The pose there is interpolated, a guess of how that motion was spread.
+  struct GapPosition {
+    double fraction = 0;  // 0..1
+    double distance = 0;  // m, path driven over the gap
+    double turn = 0;      // rad
+  };
+  std::optional<GapPosition> inside_gap(int64_t utime, double min_gap_s) const;
   void prune_before(int64_t utime);
 
  private:

@@ -230,18 +230,26 @@ class OdometryInertial : public Node {
       dtheta_o *= std::cos(roll) / std::cos(pitch);
     }
     const double dt = (t - t0) * 1e-6;
-    const double gap = odometry_.largest_gap(t0, t);
     double var_distance = noise_.distance_per_m * std::abs(distance);
     double var_odometry = odometry_heading_variance(noise_, distance, dtheta_o);
     // A gap is missing data: longer than the threshold and than a few of
     // the odometry's usual intervals (logs at a few hertz are not gaps).
-    if (gap > std::max(odometry_gap_s_, 3.0 * odometry_interval_s_)) {
-      // Unseen motion over the gap: as much as the base can do in it.
+    const double min_gap = std::max(odometry_gap_s_, 3.0 * odometry_interval_s_);
+    if (odometry_.largest_gap(t0, t) > min_gap) {
       out.flags |= msgs::motion_t::FLAG_ODOMETRY_GAP;
       ++gap_scans_;
-      var_distance += std::pow(ctx_.robot().base.max_speed * gap, 2) / 4;
-      var_odometry += std::pow(ctx_.robot().base.max_turn_rate * gap, 2) / 4;
     }
+    // The odometry pose is cumulative: the reading after a gap holds all the
+    // motion in it, so a gap inside the interval loses nothing. What is
+    // unknown is how that motion was spread when a scan falls inside one:
+    // its interpolated pose, off by up to the gap's motion (variance
+    // f (1 - f) times its square, largest halfway).
+    for (const int64_t end : {t0, t})
+      if (const auto g = odometry_.inside_gap(end, min_gap)) {
+        const double spread = g->fraction * (1 - g->fraction);
+        var_distance += spread * g->distance * g->distance;
+        var_odometry += spread * g->turn * g->turn;
+      }
     const double var_inertial = inertial_variance(noise_, dt);
     const std::optional<double> dtheta_i =
         imu_unused() ? std::nullopt : inertial_increment(t0, t, &extrapolated);
