@@ -16,18 +16,9 @@ nodes:
     publishes: { scan: SCAN, odometry: ODOM, ground_truth: GROUND_TRUTH }
   - name: dead_reckoning
     plugin: odometry_inertial
-    # The odometry noise of a wheeled base without an inertial unit, as in
-    # slam_rawlog.yaml.
-    params:
-      odometry_per_m: ${HEADING_VAR_PER_M|4.0e-4}
-      turn_straight: ${TURN_VAR|1.0e-3}
-      turn_sharp: ${TURN_VAR_SHARP|1.0e-2}
-      distance_per_m: ${DISTANCE_VAR_PER_M|2.0e-3}
-      lateral_per_m: ${LATERAL_VAR_PER_M|2.0e-3}
-      # A log's odometry is a pose sequence of unknown origin (a scan
-      # matcher's, re-anchored, in corrected CARMEN logs): keep what it says,
-      # sideways steps included.
-      off_arc_motion: true
+    # The odometry's noise: a profile in odometry/ (fine: good to a few per
+    # cent, the default; coarse: raw wheel odometry such as MRPT's SENA log).
+    params: $include{odometry/${ODOMETRY|fine}.yaml}
     subscribes: { odometry: ODOM, scan: SCAN }
     publishes: { motion: MOTION, pose: DR_POSE }
   - name: walls
@@ -42,7 +33,10 @@ nodes:
     plugin: ${FILTER|cekf}
     # Logs of unknown sites: walls shorter than 2 m are too often clutter
     # (cupboards, doors, parked things) to anchor the map with.
-    params: { min_new_wall_length: 2.0 }
+    # relocalise_sigma: over 3 m of position sigma a scan's matches need two
+    # walls at an angle and new walls wait (real-log harness: 1 m held back
+    # most walls, 2 and 5 m did no better than 3).
+    params: { min_new_wall_length: 2.0, relocalise_sigma: 3.0 }
     subscribes: { motion: MOTION, walls: WALL_OBS }
     publishes: { prior: PRIOR, pose: POSE, map: MAP }
   - name: trajectory

@@ -162,22 +162,33 @@ TEST(RealLogs, ALaserAtHeightZeroFailsTheRunAndSaysWhy) {
 }
 
 TEST(RealLogs, AWallSlamThatOnlyDeadReckonsFailsAndSaysWhy) {
-  // Orebro with its odometry as logged: the rawlog pipeline's dead-reckoning
-  // variances (a raw wheeled base's) keep the pose too uncertain to start a
-  // wall, and the run must not pass for SLAM.
+  // Orebro with its odometry as logged: the coarse odometry profile (a raw
+  // wheeled base's variances) keeps the pose too uncertain to start a wall,
+  // and the run must not pass for SLAM; the default profile maps it.
   if (!fs::exists(carmen_log("orebro"))) GTEST_SKIP() << "no shared datasets folder next to the project";
   TempDir dir("dead_reckoning_only");
-  const auto r = run_cli({"run", (share_dir() / "pipelines/slam_carmen.yaml").string(), "--var",
-                          "LOG=" + carmen_log("orebro").string(), "--out", (dir / "run").string()});
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("the trajectory is dead reckoning"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("lost track at"), std::string::npos) << r.err;  // said when it began
-  EXPECT_EQ(count_lines(dir / "run/slam.tum"), 237);                    // outputs still written
-  const auto m = read_json(dir / "run/metrics.json");
+  const auto run = [&](const std::string& profile) {
+    return run_cli({"run", (share_dir() / "pipelines/slam_carmen.yaml").string(), "--var",
+                    "LOG=" + carmen_log("orebro").string(), "--var", "ODOMETRY=" + profile, "--out",
+                    (dir / profile).string()});
+  };
+  const auto coarse = run("coarse");
+  EXPECT_EQ(coarse.exit_code, 1);
+  EXPECT_NE(coarse.err.find("the trajectory is dead reckoning"), std::string::npos) << coarse.err;
+  EXPECT_NE(coarse.err.find("variances may be larger than this log's odometry needs"), std::string::npos);
+  EXPECT_NE(coarse.err.find("lost track at"), std::string::npos) << coarse.err;  // said when it began
+  EXPECT_EQ(count_lines(dir / "coarse/slam.tum"), 237);                          // outputs still written
+  const auto m = read_json(dir / "coarse/metrics.json");
   const auto& slam = m["nodes"]["slam"]["counters"];
   EXPECT_LT(slam["localised_scans"].get<int>(), 12);
   EXPECT_GT(slam["relocalising_scans"].get<int>(), 118);
   EXPECT_EQ(m["nodes"]["slam"]["faults"]["lost_track"].get<int>(), 1);
+
+  const auto fine = run("fine");
+  ASSERT_EQ(fine.exit_code, 0) << fine.err;
+  const auto f = read_json(dir / "fine/metrics.json");
+  EXPECT_GT(f["nodes"]["slam"]["counters"]["localised_scans"].get<int>(), 60);
+  EXPECT_GT(f["nodes"]["slam"]["counters"]["walls"].get<int>(), 2);
 }
 
 TEST(RealLogs, ARunThatDropsMostOfItsInputFailsAndSaysWhy) {
