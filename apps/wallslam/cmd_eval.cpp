@@ -148,6 +148,11 @@ int run(const EvalArgs& a) {
   std::vector<core::io::StampedPose> gt;
   std::optional<geometry::Pose2> trajectory_motion;
   if (!a.gt.empty()) gt = core::io::read_tum(a.gt);
+  // A trajectory file without a pose is not a result to score.
+  if (!a.est.empty() && est.empty())
+    throw core::InputError(core::SourceLocation(a.est), "no pose in the estimated trajectory (expected TUM lines: t x y z qx qy qz qw)");
+  if (!a.gt.empty() && gt.empty())
+    throw core::InputError(core::SourceLocation(a.gt), "no pose in the ground truth (expected TUM lines: t x y z qx qy qz qw)");
   if (!a.gt_mrpt_path.empty() && !est.empty()) gt = read_mrpt_path(a.gt_mrpt_path, est.front().t, a.gt_period, a.gt_offset);
   if (!gt.empty() && !est.empty()) {
     auto pairs = eval::associate(est, gt, a.max_dt);
@@ -185,6 +190,9 @@ int run(const EvalArgs& a) {
     j["relations_rot_mean_deg"] = rel.rot_mean;
     j["relations_rot_std_deg"] = rel.rot_std;
   }
+  if (j.empty())
+    throw core::InputError(core::SourceLocation(!a.est.empty() ? a.est : !a.gt.empty() ? a.gt : std::string("eval")),
+                           "nothing to evaluate: give --est with --gt, --gt-mrpt-path, --map or --relations");
   std::cout << j.dump(2) << "\n";
   return kExitOk;
 }

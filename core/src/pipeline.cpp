@@ -12,6 +12,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The LCM providers the bus can open (bus.cpp refuses the rest at start).
+bool known_transport(const std::string& url) {
+  for (const char* scheme : {"memq://", "udpm://", "tcpq://"})
+    if (url.rfind(scheme, 0) == 0) return true;
+  return false;
+}
+
 const std::vector<std::string> kTopLevelKeys = {"description", "transport", "output_dir",
                                                 "seed",        "robot",     "nodes"};
 const std::vector<std::string> kNodeKeys = {"name", "plugin", "params", "publishes", "subscribes"};
@@ -202,7 +209,12 @@ PipelineConfig load_pipeline(const fs::path& file, const Variables& vars,
 
   const ConfigNode& root = cfg.root;
   root.require_only(kTopLevelKeys, "pipeline");
-  if (const ConfigNode* t = root.find("transport")) cfg.transport = t->as_string("transport");
+  if (const ConfigNode* t = root.find("transport")) {
+    cfg.transport = t->as_string("transport");
+    if (!known_transport(cfg.transport))
+      throw InputError(t->location(), "transport '" + cfg.transport +
+                                          "': expected memq://, udpm://GROUP:PORT... or tcpq://HOST:PORT");
+  }
   if (const ConfigNode* o = root.find("output_dir")) cfg.output_dir = o->as_string("output_dir");
   if (const ConfigNode* s = root.find("seed")) {
     const long long seed = s->as_int("seed");

@@ -118,6 +118,29 @@ TEST(Cli, BadFlagsExitTwoWithOneLine) {
   EXPECT_EQ(run_cli({"run", "/no/such/pipeline.yaml"}).exit_code, 2);
 }
 
+TEST(Cli, EvalOfAnEmptyTrajectoryIsAnErrorNotNull) {
+  TempDir dir("eval_empty");
+  write_file(dir / "empty.tum", "");
+  write_file(dir / "two.tum", "1 0 0 0 0 0 0 1\n2 1 0 0 0 0 0 1\n");
+  const auto est = run_cli({"eval", "--est", (dir / "empty.tum").string(), "--gt", (dir / "two.tum").string()});
+  EXPECT_NE(est.exit_code, 0);
+  EXPECT_NE(est.err.find("empty.tum: no pose in the estimated trajectory"), std::string::npos) << est.err;
+  EXPECT_EQ(est.out, "");
+  const auto gt = run_cli({"eval", "--est", (dir / "two.tum").string(), "--gt", (dir / "empty.tum").string()});
+  EXPECT_NE(gt.exit_code, 0);
+  EXPECT_NE(gt.err.find("no pose in the ground truth"), std::string::npos) << gt.err;
+  const auto alone = run_cli({"eval", "--est", (dir / "two.tum").string()});
+  EXPECT_NE(alone.exit_code, 0);
+  EXPECT_NE(alone.err.find("give a ground truth"), std::string::npos) << alone.err;
+}
+
+TEST(Cli, CheckRefusesAnUnknownTransport) {
+  const auto r = run_cli({"run", (share_dir() / "pipelines/slam_sim.yaml").string(), "--set", "transport=bogus://x",
+                          "--check"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("transport 'bogus://x': expected memq://"), std::string::npos) << r.err;
+}
+
 TEST(Cli, HelpEverywhere) {
   for (const char* sub : {"run", "plugins"}) {
     const auto r = run_cli({sub, "--help"});

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "endpoint_detector.hpp"
+#include "hough.hpp"
 #include "line_fit.hpp"
 #include "simulation.hpp"
 #include "wall_extractor.hpp"
@@ -123,6 +124,26 @@ TEST(LineFit, TiltMappingAgreesWithFittingInTheTiltedPlane) {
   const auto direct = features::fit_line(q, 0.01);
   EXPECT_NEAR(mapped.line.rho, direct.line.rho, 1e-9);
   EXPECT_NEAR(geometry::angle_diff(mapped.line.alpha, direct.line.alpha), 0, 1e-9);
+}
+
+TEST(RangeWeightedHough, SearchWindowsOfAnySizeStayBounded) {
+  // A lost pose's covariance widens the windows without limit; the search
+  // must neither overflow its bin counts nor allocate for them.
+  world::World w = empty_world();
+  w.buildings = {box("n", -8, 6, 12, 6.5)};
+  const Drive d = drive(w, 1);
+  std::vector<int> valid;
+  for (int b = 0; b < d.points.size(); ++b)
+    if (d.points.beams[static_cast<std::size_t>(b)].valid) valid.push_back(b);
+  ASSERT_GT(valid.size(), 10u);
+  features::RangeWeightedHough hough;
+  const Line expected = Line::normalized(5.0, geometry::kPi / 2);
+  const auto huge = hough.strongest_near(d.points, valid, expected, 1e12, 1e12);
+  ASSERT_TRUE(huge);  // the wall is still found: the window is everything
+  const auto fitting = hough.strongest_near(d.points, valid, expected, 0.2, 1.0);
+  ASSERT_TRUE(fitting);
+  EXPECT_NEAR(huge->line.rho, fitting->line.rho, 0.2);
+  EXPECT_FALSE(hough.strongest_near(d.points, valid, Line::normalized(1e9, 0), 0.1, 1.0));  // beyond rho_max
 }
 
 TEST(WallExtractor, FindsEveryWallOfARoomOneNewWallPerScan) {

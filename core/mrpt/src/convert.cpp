@@ -1,6 +1,7 @@
 #include "wallslam/mrpt/convert.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace wallslam::mrpt_io {
@@ -35,8 +36,13 @@ msgs::laser_scan_t to_msg(const CObservation2DRangeScan& s) {
   m.angle_min = -s.aperture / 2.0f;
   m.range_min = 0.0f;
   m.range_max = s.maxRange;
+  // Read as a byte: a corrupted rawlog can leave any value in the bool, and
+  // loading one that is neither 0 nor 1 is undefined.
+  unsigned char right_to_left_byte = 0;
+  std::memcpy(&right_to_left_byte, &s.rightToLeft, 1);
+  const bool right_to_left = right_to_left_byte != 0;
   for (int i = 0; i < n; ++i) {
-    const int src = s.rightToLeft ? i : n - 1 - i;
+    const int src = right_to_left ? i : n - 1 - i;
     const bool valid = s.getScanRangeValidity(static_cast<std::size_t>(src));
     m.ranges[static_cast<std::size_t>(i)] =
         valid ? s.getScanRange(static_cast<std::size_t>(src)) : std::numeric_limits<float>::quiet_NaN();

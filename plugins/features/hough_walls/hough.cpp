@@ -87,6 +87,12 @@ std::optional<HoughPeak> RangeWeightedHough::strongest_near(const ScanPoints& sc
 std::optional<HoughPeak> RangeWeightedHough::fine_pass(const ScanPoints& scan, const std::vector<int>& points,
                                                        double alpha_center, double alpha_half, double rho_lo,
                                                        double rho_hi) {
+  // Windows grown from a lost pose's covariance can be any size: beyond a
+  // quarter turn either side every line is in them already, and no wall
+  // lies past rho_max.
+  alpha_half = std::min(alpha_half, geometry::kPi / 2);
+  rho_hi = std::min(rho_hi, options_.rho_max);
+  if (!(alpha_half >= 0) || !(rho_hi > rho_lo)) return std::nullopt;
   const double step = options_.fine_alpha;
   const int na = 2 * static_cast<int>(std::ceil(alpha_half / step)) + 1;
   const double rho_bin = options_.rho_max / options_.fine_rho_bins;

@@ -46,7 +46,7 @@ class HoughWalls : public Node {
     s.param("track_alpha_window_deg", 4.0, "deg", "Tracked walls: search window in angle").min(0.1);
     s.param("map_rho_window", 0.4, "m", "Map walls: search window in distance (plus 3 sigma of the prior)").min(0.01);
     s.param("map_alpha_window_deg", 5.0, "deg", "Map walls: search window in angle (plus 3 sigma)").min(0.1);
-    s.param("window_margin", 4, "beams", "Beams searched beyond a wall's expected extent").min(0);
+    s.param("window_margin", 4, "beams", "Beams searched beyond a wall's expected extent").range(0, 100000);
     s.param("min_observed_length", 0.5, "m", "Known walls: shortest observation reported").min(0);
     s.param("min_observed_points", 4, "", "Known walls: fewest points").min(2);
     s.param("max_observed_residual", 0.04, "m", "Known walls: largest spread of the points about the line").min(0);

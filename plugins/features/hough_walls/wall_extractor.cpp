@@ -38,8 +38,10 @@ bool WallExtractor::passes_new_wall_tests(const ScanPoints& scan, const WallSegm
 std::optional<WallFeature> WallExtractor::search_near(const ScanPoints& scan, const Line& expected, int first_beam,
                                                       int last_beam, double rho_window, double alpha_window) {
   const int n = scan.size();
-  const int b0 = std::max(0, std::min(first_beam, last_beam) - options_.window_margin);
-  const int b1 = std::min(n - 1, std::max(first_beam, last_beam) + options_.window_margin);
+  // In 64 bits: a beam index and the margin may each be near INT_MAX.
+  const long long margin = options_.window_margin;
+  const int b0 = static_cast<int>(std::max<long long>(0, std::min(first_beam, last_beam) - margin));
+  const int b1 = static_cast<int>(std::min<long long>(n - 1, std::max(first_beam, last_beam) + margin));
   std::vector<int> candidates;
   const Vec2 normal = expected.normal();
   for (int b = b0; b <= b1; ++b) {
