@@ -9,6 +9,22 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# One Eigen allocator on both sides of the MRPT boundary. Eigen objects
+# cross it (MRPT deserialises them, wallslam frees them, and libmrpt-math
+# exports Eigen's inline aligned_malloc, which the loader then binds for
+# every library). MRPT is built with glibc's malloc as Eigen's aligned
+# allocator (16-byte alignment on 64-bit glibc); Eigen picks its own
+# offset-storing allocator instead under AddressSanitizer or wider SIMD, and
+# a block allocated by one and freed by the other corrupts the heap.
+# core/src/eigen_allocator_check.cpp refuses a configuration where malloc's
+# alignment would not do.
+add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+
+option(WALLSLAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (make test-sanitize)" OFF)
+if(WALLSLAM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

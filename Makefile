@@ -3,7 +3,7 @@
 BUILD ?= build
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test demo install clean
+.PHONY: all deps configure build test test-sanitize demo install clean
 
 all: build
 
@@ -21,6 +21,14 @@ build: configure
 test: deps
 	$(MAKE) build
 	cd $(BUILD) && ctest --output-on-failure -j 2
+
+# The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer
+# (leak checking on), in its own build folder.
+SANITIZE_BUILD ?= build-sanitize
+test-sanitize: deps
+	$(MAKE) build BUILD=$(SANITIZE_BUILD) CMAKE_FLAGS="-DWALLSLAM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo"
+	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j 2
 
 demo: deps
 	$(MAKE) build

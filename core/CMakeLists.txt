@@ -22,6 +22,8 @@ target_link_libraries(wallslam_core
   PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
 target_compile_definitions(wallslam_core PRIVATE
   WALLSLAM_PLUGIN_RELDIR="../${WALLSLAM_PLUGIN_INSTALL_DIR}")
+# Plugins built against the installed core get the same Eigen allocator.
+target_compile_definitions(wallslam_core PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
 
 install(TARGETS wallslam_core wallslam_msgs EXPORT wallslamTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
