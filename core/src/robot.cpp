@@ -14,7 +14,8 @@ struct Field {
   const char* key;
   double* target;
   double scale = 1.0;
-  double min = 0.0;  // values below are rejected
+  double min = 0.0;       // values below are rejected
+  double max = 1e300;     // and above
 };
 
 void read_section(const ConfigNode& root, const char* section, const std::vector<Field>& fields) {
@@ -31,17 +32,20 @@ void read_section(const ConfigNode& root, const char* section, const std::vector
     const double value = v->as_double(path);
     if (value < f.min)
       throw InputError(v->location(), path + ": must be >= " + std::to_string(f.min));
+    if (value > f.max)
+      throw InputError(v->location(), path + ": must be <= " + std::to_string(f.max));
     *f.target = value * f.scale;
   }
 }
 
-void read_int(const ConfigNode& root, const char* section, const char* key, int* target, int min) {
+void read_int(const ConfigNode& root, const char* section, const char* key, int* target, int min, int max) {
   const ConfigNode* node = root.find(section);
   if (!node) return;
   if (const ConfigNode* v = node->find(key)) {
     const std::string path = std::string("robot.") + section + "." + key;
     const long long value = v->as_int(path);
     if (value < min) throw InputError(v->location(), path + ": must be >= " + std::to_string(min));
+    if (value > max) throw InputError(v->location(), path + ": must be <= " + std::to_string(max));
     *target = static_cast<int>(value);
   }
 }
@@ -65,7 +69,7 @@ RobotModel RobotModel::from_config(const ConfigNode& root) {
                 {"max_accel", &r.base.max_accel},
                 {"max_turn_accel_deg", &r.base.max_turn_accel, kDeg}});
   read_section(root, "odometry",
-               {{"rate_hz", &r.odometry.rate_hz},
+               {{"rate_hz", &r.odometry.rate_hz, 1.0, 0.0, 10000.0},
                 {"distance_noise", &r.odometry.distance_noise},
                 {"turn_slip", &r.odometry.turn_slip},
                 {"turn_slip_noise", &r.odometry.turn_slip_noise},
@@ -80,18 +84,20 @@ RobotModel RobotModel::from_config(const ConfigNode& root) {
                 {"z", &r.laser.mount.z},
                 {"yaw_deg", &laser_yaw_deg, 1.0, kNeg},
                 {"beams", nullptr},
-                {"fov_deg", &fov_deg},
-                {"rate_hz", &r.laser.rate_hz},
+                {"fov_deg", &fov_deg, 1.0, 0.0, 360.0},
+                {"rate_hz", &r.laser.rate_hz, 1.0, 0.0, 1000.0},
                 {"range_min", &r.laser.range_min},
                 {"range_max", &r.laser.range_max},
                 {"range_noise", &r.laser.range_noise},
                 {"latency", &r.laser.latency}});
   r.laser.mount.yaw = laser_yaw_deg * kDeg;
   r.laser.fov = fov_deg * kDeg;
-  read_int(root, "laser", "beams", &r.laser.beams, 2);
+  // A planar laser has a few thousand beams at most; ten million would
+  // never finish a scan.
+  read_int(root, "laser", "beams", &r.laser.beams, 2, 100000);
   double erection_deg_per_min = r.imu.erection_rate / kDeg * 60.0;
   read_section(root, "imu",
-               {{"period", &r.imu.period},
+               {{"period", &r.imu.period, 1.0, 1e-4},
                 {"gyro_noise", &r.imu.gyro_noise},
                 {"gyro_bias", &r.imu.gyro_bias},
                 {"tilt_noise", &r.imu.tilt_noise},
@@ -105,13 +111,16 @@ RobotModel RobotModel::from_config(const ConfigNode& root) {
                 {"rate_hz", &r.sonar.rate_hz},
                 {"mount_height", &r.sonar.mount_height},
                 {"range_noise", &r.sonar.range_noise}});
-  read_int(root, "sonar", "count", &r.sonar.count, 0);
+  read_int(root, "sonar", "count", &r.sonar.count, 0, 64);
 
   auto positive = [&](double v, const char* what) {
     if (!(v > 0)) throw InputError(root.location(), std::string("robot.") + what + ": must be > 0");
   };
   positive(r.laser.rate_hz, "laser.rate_hz");
   positive(r.laser.range_max, "laser.range_max");
+  positive(r.laser.fov, "laser.fov_deg");
+  if (!(r.laser.range_min < r.laser.range_max))
+    throw InputError(root.location(), "robot.laser: range_min must be below range_max");
   positive(r.imu.period, "imu.period");
   positive(r.odometry.rate_hz, "odometry.rate_hz");
   positive(r.base.max_speed, "base.max_speed");

@@ -138,11 +138,15 @@ TEST(SlamPipeline, AMissingIcpConfigFileIsRefusedWithItsName) {
 namespace {
 
 // The mock town route in the background, sent `signals` (kill arguments,
-// e.g. "-INT") one after another `gap` seconds apart, the first after
-// `after` seconds.
-CommandResult interrupted_run(const TempDir& dir, const std::vector<std::string>& signals, double after, double gap) {
+// e.g. "-INT") one after another `gap` seconds apart, the first once its
+// progress report has counted `steps` source steps (not after a time: a
+// loaded machine gets there later, and the verdict must not change).
+CommandResult interrupted_run(const TempDir& dir, const std::vector<std::string>& signals, int steps, double gap) {
+  const std::string progress = (dir / "progress.txt").string();
   std::string cmd = "'" + cli().string() + "' run '" + (share_dir() / "pipelines/slam_sim.yaml").string() +
-                    "' --out '" + (dir / "run").string() + "' -q & pid=$!; sleep " + std::to_string(after);
+                    "' --out '" + (dir / "run").string() + "' --progress 2> '" + progress + "' & pid=$!; " +
+                    "for i in $(seq 1 6000); do grep -q ', " + std::to_string(steps) + " steps' '" + progress +
+                    "' && break; kill -0 $pid 2>/dev/null || break; sleep 0.05; done";
   for (std::size_t i = 0; i < signals.size(); ++i)
     cmd += (i ? "; sleep " + std::to_string(gap) : std::string()) + "; kill " + signals[i] + " $pid";
   cmd += "; wait $pid";
@@ -152,10 +156,11 @@ CommandResult interrupted_run(const TempDir& dir, const std::vector<std::string>
 }  // namespace
 
 TEST(SlamPipeline, AnInterruptedRunWritesWhatItHas) {
-  // The full route takes several seconds; stopped after 2 s, every sink
-  // still writes its files, and metrics.json says the run was interrupted.
+  // Stopped part of the way along the route (2,000 steps, about 44 s of
+  // it), every sink still writes its files, and metrics.json says the run
+  // was interrupted.
   TempDir dir("slam_interrupted");
-  const auto r = interrupted_run(dir, {"-INT"}, 2.0, 0);
+  const auto r = interrupted_run(dir, {"-INT"}, 2000, 0);
   EXPECT_EQ(r.exit_code, 130) << r.err;
   const auto m = nlohmann::json::parse(read_file(dir / "run" / "metrics.json"));
   EXPECT_TRUE(m["interrupted"].get<bool>());
@@ -171,7 +176,7 @@ TEST(SlamPipeline, ASecondInterruptEndsTheRunAtOnce) {
   // The second comes while the sinks are still writing (the OctoMap alone
   // takes longer than the gap): the process ends there, before metrics.json,
   // which is written last.
-  const auto r = interrupted_run(dir, {"-INT", "-INT"}, 1.0, 0.05);
+  const auto r = interrupted_run(dir, {"-INT", "-INT"}, 2000, 0.05);
   EXPECT_EQ(r.exit_code, 130) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "run" / "metrics.json"));
 }

@@ -2,6 +2,7 @@
 
 #include "test_support.hpp"
 #include "wallslam/config.hpp"
+#include "wallslam/robot.hpp"
 
 using namespace wallslam::core;
 using wallslam::test::TempDir;
@@ -117,4 +118,18 @@ TEST(Config, RequireOnlySuggests) {
   const ConfigNode root = load_config_text("trasnport: memq://\n", "t.yaml", Variables());
   const std::string msg = error_of([&] { root.require_only({"transport", "nodes"}, "pipeline"); });
   EXPECT_EQ(msg, "t.yaml:1:1: pipeline.trasnport: unknown key (did you mean 'transport'?)");
+}
+
+TEST(Robot, LaserValuesOutsideTheirRangeAreRefusedWhereTheyStand) {
+  const auto robot_error = [](const std::string& laser) {
+    return error_of([&] { RobotModel::from_config(load_config_text("laser: " + laser + "\n", "r.yaml", Variables())); });
+  };
+  EXPECT_EQ(robot_error("{ beams: 181, fov_deg: 180, range_min: 0.1, range_max: 30 }"), "");
+  EXPECT_NE(robot_error("{ beams: 10000000 }").find("robot.laser.beams: must be <= 100000"), std::string::npos);
+  EXPECT_NE(robot_error("{ fov_deg: 0 }").find("laser.fov_deg: must be > 0"), std::string::npos);
+  EXPECT_NE(robot_error("{ fov_deg: 720 }").find("must be <= 360"), std::string::npos);
+  EXPECT_NE(robot_error("{ range_min: 40, range_max: 30 }").find("range_min must be below range_max"),
+            std::string::npos);
+  EXPECT_NE(robot_error("{ range_max: .inf }").find("expected a number"), std::string::npos);
+  EXPECT_NE(robot_error("{ beams: 10000000 }").find("r.yaml:1"), std::string::npos);  // where it stands
 }
