@@ -167,3 +167,23 @@ TEST(WallAssociation, AnUncertainPoseUsesOnlyWallsThatPinItTogether) {
   EXPECT_EQ(slam.stats().wall_updates, 2);
   EXPECT_FALSE(slam.relocalising());
 }
+
+TEST(WallAssociation, AnOpenEndGrowsOnlyToWhatIsSeenContinuingTheWall) {
+  const auto far_end = [](const WallSlam& slam) {
+    const MapWall& w = slam.walls()[0];
+    return std::max(slam.backend().point(w.p[0]).y(), slam.backend().point(w.p[1]).y());
+  };
+  WallSlam slam = mapped(no_relocalising());
+  ASSERT_NEAR(far_end(slam), 3.0, 1e-6);
+  // The same line 1 m past the end (across a door): another wall in line.
+  slam.predict(stay(1200000, 0.01, 0.001));
+  slam.observe_walls(scan(1200000, {observe(kOrigin, {5, 4}, {5, 6}, 0, false)}));
+  EXPECT_EQ(slam.stats().wall_updates, 1);
+  EXPECT_EQ(slam.stats().extended_ends, 0);
+  EXPECT_NEAR(far_end(slam), 3.0, 0.05);
+  // Seen continuing from inside the wall: the end moves out to what was seen.
+  slam.predict(stay(1400000, 0.01, 0.001));
+  slam.observe_walls(scan(1400000, {observe(kOrigin, {5, 2}, {5, 6}, 0, false)}));
+  EXPECT_EQ(slam.stats().extended_ends, 1);
+  EXPECT_NEAR(far_end(slam), 6.0, 0.05);
+}

@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "wallslam/geometry/angles.hpp"
 
@@ -177,13 +178,17 @@ void WallSlam::extend_ends(MapWall& w, const Observation& o) {
   if (length < 1e-6) return;
   const Vec2 u = (p1 - p0) / length;
   const Eigen::Vector3d pose = backend_->pose();
-  double lo = 0, hi = length;
+  double seen_lo = std::numeric_limits<double>::infinity(), seen_hi = -seen_lo;
   for (int e = 0; e < 2; ++e) {
     const double s = u.dot(place_point(pose, o.q[e], o.geometry).point - p0);
-    lo = std::min(lo, s);
-    hi = std::max(hi, s);
+    seen_lo = std::min(seen_lo, s);
+    seen_hi = std::max(seen_hi, s);
   }
   const double grow = options_.extend_margin;
+  // Only an extent that reaches the wall moves its ends: one seen past a
+  // gap is another wall in line with it (across a door or a crossing).
+  if (seen_lo > length + grow || seen_hi < -grow) return;
+  const double lo = std::min(0.0, seen_lo), hi = std::max(length, seen_hi);
   double start = 0;  // where p0 now is, along u from the old p0
   if (!w.real[0] && lo < -grow && point_walls_[w.p[0]].size() == 1) {
     backend_->extend_point(w.p[0], w.p[1], (length - lo) / length);
