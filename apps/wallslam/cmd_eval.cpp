@@ -12,6 +12,7 @@
 #include "wallslam/eval/consistency.hpp"
 #include "wallslam/eval/map_metrics.hpp"
 #include "wallslam/eval/map_report.hpp"
+#include "wallslam/io/json_text.hpp"
 #include "wallslam/map/map_file.hpp"
 #include "world.hpp"
 #include "world_survey.hpp"
@@ -72,7 +73,7 @@ void print_anees(const eval::AneesReport& r, const char* samples, const char* an
   j["steps_compared"] = r.steps;
   j["step_anees_bounds_95"] = {r.step_bounds.lower, r.step_bounds.upper};
   j["steps_in_bounds_frac"] = r.fraction_in_bounds;
-  std::cout << j.dump(2) << "\n";
+  std::cout << core::io::json_text(j) << "\n";
 }
 
 int run_increments(const EvalArgs& a) {
@@ -193,7 +194,7 @@ int run(const EvalArgs& a) {
   if (j.empty())
     throw core::InputError(core::SourceLocation(!a.est.empty() ? a.est : !a.gt.empty() ? a.gt : std::string("eval")),
                            "nothing to evaluate: give --est with --gt, --gt-mrpt-path, --map or --relations");
-  std::cout << j.dump(2) << "\n";
+  std::cout << core::io::json_text(j) << "\n";
   return kExitOk;
 }
 

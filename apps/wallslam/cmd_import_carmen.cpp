@@ -14,6 +14,7 @@
 #include "carmen_import.hpp"
 #include "commands.hpp"
 #include "wallslam/io/atomic_file.hpp"
+#include "wallslam/io/json_text.hpp"
 #include "wallslam/io/tum.hpp"
 #include "wallslam/mrpt/rawlog.hpp"
 
@@ -81,7 +82,7 @@ int run_import(const ImportOptions& o) {
   j["repairs"] = report.to_json();
   std::filesystem::path sidecar = out;
   sidecar.replace_extension(".import.json");
-  core::io::write_file_atomic(sidecar, j.dump(2) + "\n");
+  core::io::write_file_atomic(sidecar, core::io::json_text(j) + "\n");
   std::cerr << report.summary() << "\n";
   std::cerr << "import-carmen: wrote " << out.string() << (o.gt.empty() ? "" : " and " + o.gt) << "; repairs in "
             << sidecar.string() << "\n";

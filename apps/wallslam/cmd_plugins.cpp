@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "pipeline_options.hpp"
+#include "wallslam/io/json_text.hpp"
 #include "wallslam/strings.hpp"
 
 namespace wallslam::app {
@@ -81,7 +82,7 @@ int run(const PluginsArgs& a) {
   if (a.json) {
     nlohmann::ordered_json j = nlohmann::ordered_json::array();
     for (const auto* p : list) j.push_back(to_json(*p));
-    std::cout << j.dump(2) << "\n";
+    std::cout << core::io::json_text(j) << "\n";
     return kExitOk;
   }
   for (const auto* p : list) {

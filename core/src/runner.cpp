@@ -14,6 +14,7 @@
 
 #include "wallslam/clock.hpp"
 #include "wallslam/io/atomic_file.hpp"
+#include "wallslam/io/json_text.hpp"
 #include "wallslam/random.hpp"
 #include "wallslam/strings.hpp"
 
@@ -279,7 +280,7 @@ void write_metrics(const fs::path& file, const PipelinePlan& plan, const std::ve
     for (const auto& i : nodes) t["stages"][i.plan->name] = i.metrics->timing_json();
     j["timing"] = t;
   }
-  io::write_file_atomic(file, j.dump(2) + "\n");
+  io::write_file_atomic(file, io::json_text(j) + "\n");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "wallslam/error.hpp"
+#include "wallslam/io/json_text.hpp"
 
 namespace wallslam::map {
 
@@ -76,7 +77,7 @@ std::string map_to_json(const MapFile& f) {
     walls.push_back(v);
   }
   j["walls"] = walls;
-  return j.dump(1) + "\n";
+  return core::io::json_text(j, 1) + "\n";
 }
 
 namespace {

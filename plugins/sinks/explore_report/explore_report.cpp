@@ -11,6 +11,7 @@
 #include "wallslam/eval/map_metrics.hpp"
 #include "wallslam/eval/map_report.hpp"
 #include "wallslam/io/atomic_file.hpp"
+#include "wallslam/io/json_text.hpp"
 #include "wallslam/registry.hpp"
 #include "world.hpp"
 
@@ -99,7 +100,7 @@ class ExploreReport : public Node {
     scene.px_per_m = ctx_.params().get_double("px_per_m");
     const Params& p = ctx_.params();
     if (!p.get_string("metrics_file").empty())
-      io::write_file_atomic(ctx_.output_dir() / p.get_string("metrics_file"), j.dump(2) + "\n");
+      io::write_file_atomic(ctx_.output_dir() / p.get_string("metrics_file"), io::json_text(j) + "\n");
     if (!p.get_string("png_file").empty())
       io::write_atomic(ctx_.output_dir() / p.get_string("png_file"),
                        [&](const std::string& f) { write_explore_png(scene, f); });

@@ -12,6 +12,7 @@
 #include "wallslam/eval/map_report.hpp"
 #include "wallslam/geometry/stamped_pose2.hpp"
 #include "wallslam/io/atomic_file.hpp"
+#include "wallslam/io/json_text.hpp"
 #include "wallslam/registry.hpp"
 #include "world_survey.hpp"
 
@@ -110,7 +111,7 @@ class MapWriter : public Node {
   void write_evaluation(const map::MapFile& map, const world::World& world) const {
     const auto report = eval::survey_report(map, world::survey_scene(world, eval::tum_poses(truth_)),
                                             eval::trajectory_alignment(path_, truth_));
-    write_text(ctx_.params().get_string("eval_file"), report.dump(2) + "\n");
+    write_text(ctx_.params().get_string("eval_file"), io::json_text(report) + "\n");
   }
 
   // Files in the output folder, written atomically; an empty name: none.
