@@ -150,10 +150,11 @@ int run(const EvalArgs& a) {
   std::optional<geometry::Pose2> trajectory_motion;
   if (!a.gt.empty()) gt = core::io::read_tum(a.gt);
   // A trajectory file without a pose is not a result to score.
+  const std::string tum_lines = " (expected TUM lines: t x y z qx qy qz qw)";
   if (!a.est.empty() && est.empty())
-    throw core::InputError(core::SourceLocation(a.est), "no pose in the estimated trajectory (expected TUM lines: t x y z qx qy qz qw)");
+    throw core::InputError(core::SourceLocation(a.est), "no pose in the estimated trajectory" + tum_lines);
   if (!a.gt.empty() && gt.empty())
-    throw core::InputError(core::SourceLocation(a.gt), "no pose in the ground truth (expected TUM lines: t x y z qx qy qz qw)");
+    throw core::InputError(core::SourceLocation(a.gt), "no pose in the ground truth" + tum_lines);
   if (!a.gt_mrpt_path.empty() && !est.empty()) gt = read_mrpt_path(a.gt_mrpt_path, est.front().t, a.gt_period, a.gt_offset);
   if (!gt.empty() && !est.empty()) {
     auto pairs = eval::associate(est, gt, a.max_dt);

@@ -53,9 +53,15 @@ static void lcm_dispatch(const lcm_recv_buf_t* rbuf, const char* channel, void* 
   if (sub->any) sub->any(channel, data, rbuf->data_size);
 }
 
+bool is_supported_transport(const std::string& url) {
+  for (const char* scheme : {"memq://", "udpm://", "tcpq://"})
+    if (url.rfind(scheme, 0) == 0) return true;
+  return false;
+}
+
 Bus::Bus(const std::string& url, const std::string& origin) : url_(url) {
   in_process_ = url.rfind("memq://", 0) == 0;
-  if (!(in_process_ || url.rfind("udpm://", 0) == 0 || url.rfind("tcpq://", 0) == 0))
+  if (!is_supported_transport(url))
     throw InputError(SourceLocation{origin},
                      "unsupported transport '" + url + "': expected memq://, udpm://... or tcpq://...");
   lcm_ = lcm_create(url.c_str());

@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "wallslam/bus.hpp"
 #include "wallslam/strings.hpp"
 
 namespace wallslam::core {
@@ -11,13 +12,6 @@ namespace wallslam::core {
 namespace fs = std::filesystem;
 
 namespace {
-
-// The LCM providers the bus can open (bus.cpp refuses the rest at start).
-bool known_transport(const std::string& url) {
-  for (const char* scheme : {"memq://", "udpm://", "tcpq://"})
-    if (url.rfind(scheme, 0) == 0) return true;
-  return false;
-}
 
 const std::vector<std::string> kTopLevelKeys = {"description", "transport", "output_dir",
                                                 "seed",        "robot",     "nodes"};
@@ -211,7 +205,7 @@ PipelineConfig load_pipeline(const fs::path& file, const Variables& vars,
   root.require_only(kTopLevelKeys, "pipeline");
   if (const ConfigNode* t = root.find("transport")) {
     cfg.transport = t->as_string("transport");
-    if (!known_transport(cfg.transport))
+    if (!is_supported_transport(cfg.transport))
       throw InputError(t->location(), "transport '" + cfg.transport +
                                           "': expected memq://, udpm://GROUP:PORT... or tcpq://HOST:PORT");
   }

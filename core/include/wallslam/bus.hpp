@@ -21,6 +21,9 @@ namespace wallslam::core {
 class LcmLogWriter;
 struct BusSubscriber;
 
+// The LCM providers a Bus can open: memq://, udpm://... and tcpq://...
+bool is_supported_transport(const std::string& url);
+
 class Bus {
  public:
   using Handler = std::function<void(const uint8_t* data, std::size_t size)>;

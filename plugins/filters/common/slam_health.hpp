@@ -43,7 +43,6 @@ class SlamHealth {
   // trust a single match; nullopt otherwise.
   std::optional<std::string> after_scan(const ScanOutcome& scan, double relocalise_sigma);
 
-  int64_t scans() const { return scans_; }
   int64_t localised_scans() const { return localised_; }
   int64_t relocalising_scans() const { return relocalising_; }
   int64_t relocalising_episodes() const { return episodes_; }

@@ -18,10 +18,14 @@ bool OdometryBuffer::add(int64_t utime, const geometry::Pose2& pose) {
   return true;
 }
 
+std::deque<OdometryReading>::const_iterator OdometryBuffer::first_not_before(int64_t utime) const {
+  return std::lower_bound(readings_.begin(), readings_.end(), utime,
+                          [](const OdometryReading& r, int64_t t) { return r.utime < t; });
+}
+
 std::optional<OdometryReading> OdometryBuffer::at(int64_t utime) const {
   if (readings_.empty() || utime < readings_.front().utime || utime > readings_.back().utime) return std::nullopt;
-  const auto hi = std::lower_bound(readings_.begin(), readings_.end(), utime,
-                                   [](const OdometryReading& r, int64_t t) { return r.utime < t; });
+  const auto hi = first_not_before(utime);
   if (hi->utime == utime) return *hi;
   const auto lo = hi - 1;
   const double u = double(utime - lo->utime) / double(hi->utime - lo->utime);
@@ -47,8 +51,7 @@ double OdometryBuffer::largest_gap(int64_t t0, int64_t t1) const {
 
 std::optional<OdometryBuffer::GapPosition> OdometryBuffer::inside_gap(int64_t utime, double min_gap_s) const {
   if (readings_.empty() || utime <= readings_.front().utime || utime >= readings_.back().utime) return std::nullopt;
-  const auto hi = std::lower_bound(readings_.begin(), readings_.end(), utime,
-                                   [](const OdometryReading& r, int64_t t) { return r.utime < t; });
+  const auto hi = first_not_before(utime);
   const auto lo = hi - 1;
   if (hi->utime == utime || (hi->utime - lo->utime) * 1e-6 <= min_gap_s) return std::nullopt;
   GapPosition g;

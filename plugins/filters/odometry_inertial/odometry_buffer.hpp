@@ -41,6 +41,10 @@ class OdometryBuffer {
   void prune_before(int64_t utime);
 
  private:
+  // The first reading not older than `utime`, which lies within the
+  // readings (the one before it, if any, is the other end of its interval).
+  std::deque<OdometryReading>::const_iterator first_not_before(int64_t utime) const;
+
   std::deque<OdometryReading> readings_;
 };
 
