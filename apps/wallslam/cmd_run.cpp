@@ -31,6 +31,7 @@ struct RunArgs {
   bool check = false;
   bool strict = false;
   double peer_timeout = 30;
+  double max_seconds = 0;
 };
 
 std::set<std::string> parse_only(const std::string& list, const core::PipelinePlan& plan) {
@@ -72,6 +73,7 @@ int run(const RunArgs& a) {
   options.timing_in_metrics = !a.no_timing;
   options.progress = a.progress;
   options.peer_timeout_s = a.peer_timeout;
+  options.max_input_seconds = a.max_seconds;
   options.strict = a.strict;
   core::NodeMetrics::set_quiet(a.quiet);
   core::install_interrupt_handlers();
@@ -83,7 +85,8 @@ int run(const RunArgs& a) {
   const core::RunReport report = core::run_pipeline(plan, options);
   if (a.bench) print_bench(report);
   if (!a.quiet) {
-    std::cerr << "wallslam: " << (report.interrupted ? "interrupted; " : "") << report.source_steps
+    std::cerr << "wallslam: " << (report.interrupted ? "interrupted; " : "")
+              << (report.stopped_at_max_input ? "stopped at --max-seconds; " : "") << report.source_steps
               << " source steps, " << report.total_faults << " faults; outputs in "
               << report.output_dir.string() << "/\n";
     std::cerr << "wallslam: " << report.fault_summary << "\n";
@@ -104,6 +107,9 @@ CommandFn add_run_command(CLI::App& app) {
   cmd->add_option("--transport", args->transport, "LCM URL, overriding the pipeline's transport");
   cmd->add_option("--record", args->record, "Write every channel to this LCM log file");
   cmd->add_option("--peer-timeout", args->peer_timeout, "Split runs: seconds to wait for the other processes")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-seconds", args->max_seconds,
+                  "Stop after this many seconds of input (log or simulated time); the outputs cover that part")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-timing", args->no_timing, "Leave timing out of metrics.json (byte-reproducible)");
   cmd->add_flag("--quiet,-q", args->quiet, "No warnings or summary on stderr");

@@ -67,6 +67,7 @@ int run(const SimulateArgs& a) {
     throw core::InputError(core::SourceLocation("command line", 0, 0, "--route"),
                            "give a --route to drive (or a --duration with a route-less world)");
   const fs::path out = fs::absolute(a.out);
+  core::io::check_replaceable_output(out);
   fs::create_directories(out.parent_path());
   const fs::path pipeline = out.parent_path() / (out.stem().string() + ".pipeline.yaml");
   core::io::write_file_atomic(pipeline, pipeline_text(a, out));

@@ -257,6 +257,7 @@ void write_metrics(const fs::path& file, const PipelinePlan& plan, const std::ve
   j["source_steps"] = report.source_steps;
   j["sim_duration_s"] = utime_to_seconds(report.last_utime - report.first_utime);
   j["interrupted"] = report.interrupted;
+  if (report.stopped_at_max_input) j["stopped_at_max_seconds"] = true;
   if (!error.empty()) j["error"] = error;
   j["faults_total"] = report.total_faults;
   nlohmann::ordered_json faults = nlohmann::ordered_json::object();
@@ -332,6 +333,11 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
       SourceNode* src = earliest_source(nodes, &when);
       if (!src) break;
       if (report.source_steps == 0) report.first_utime = when;
+      if (options.max_input_seconds > 0 &&
+          utime_to_seconds(when - report.first_utime) > options.max_input_seconds) {
+        report.stopped_at_max_input = true;
+        break;
+      }
       now_utime = when;
       report.last_utime = std::max(report.last_utime, when);
       for (auto& i : nodes)
@@ -353,9 +359,15 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
   report.interrupted = interrupt_flag();
 
   // Sinks flush here; a node's last messages reach the nodes after it.
+  // A node that cannot write its outputs (a full disk) does not stop the
+  // others writing theirs; the first such error is the run's.
   for (auto& i : nodes) {
-    i.node->finish();
-    bus.drain();
+    try {
+      i.node->finish();
+      bus.drain();
+    } catch (const std::exception&) {
+      if (!failure) failure = std::current_exception();
+    }
   }
   if (split && split->driver()) {
     split->sync();

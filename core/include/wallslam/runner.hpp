@@ -35,6 +35,7 @@ struct RunOptions {
   double peer_timeout_s = 30;          // split runs: how long to wait for peers
   bool progress = false;               // print progress to stderr
   bool strict = false;                 // any fault fails the run
+  double max_input_seconds = 0;        // > 0: stop once the input has run this long
 };
 
 struct RunReport {
@@ -50,6 +51,7 @@ struct RunReport {
   double processing_real_time_factor = 0;
   uint64_t source_steps = 0;
   bool interrupted = false;
+  bool stopped_at_max_input = false;   // RunOptions::max_input_seconds reached
   int64_t total_faults = 0;
   // Why the run's outputs cannot be trusted (a node lost most of an input,
   // a node's own verdict, or any fault under --strict); empty: none.

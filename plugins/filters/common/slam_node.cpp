@@ -167,8 +167,7 @@ void SlamNode::publish_map(int64_t utime) { map_pub_.publish(slam_->map_message(
 void SlamNode::finish() {
   if (pending_pose_ >= 0) end_scan(pending_pose_);
   if (trace_output_) {
-    trace_.close();
-    trace_output_->commit();
+    trace_output_->commit(trace_);
   }
   if (!landmarks_.empty()) ctx_.metrics().count("landmarks_after_last_motion", static_cast<int64_t>(landmarks_.size()));
   if (!started_) return;

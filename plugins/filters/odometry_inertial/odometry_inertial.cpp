@@ -95,8 +95,7 @@ class OdometryInertial : public Node {
     if (scans_ > 0) m.set("mean_odometry_weight", weight_sum_ / double(scans_));
     if (imu_wired_ && !imu_seen()) m.count("imu_never_seen", 1);
     if (calibration_out_) {
-      calibration_.close();
-      calibration_out_->commit();
+      calibration_out_->commit(calibration_);
     }
   }
 

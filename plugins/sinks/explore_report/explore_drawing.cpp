@@ -43,7 +43,7 @@ std::array<double, 4> extent_of(const ExploreScene& s) {
 
 }  // namespace
 
-void write_explore_png(const ExploreScene& s, const std::string& file) {
+bool write_explore_png(const ExploreScene& s, const std::string& file) {
   const auto e = extent_of(s);
   canvas::Canvas canvas(e[0], e[1], e[2], e[3], s.px_per_m, 60);
   if (has_region(s)) {
@@ -80,7 +80,7 @@ void write_explore_png(const ExploreScene& s, const std::string& file) {
     legend("decision points: choices open", kOpen);
   }
   canvas.scale_bar();
-  canvas.write(file);
+  return canvas.write(file);
 }
 
 }  // namespace wallslam::sinks

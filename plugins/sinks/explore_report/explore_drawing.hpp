@@ -26,6 +26,6 @@ struct ExploreScene {
   double px_per_m = 4.0;
 };
 
-void write_explore_png(const ExploreScene& scene, const std::string& file);
+bool write_explore_png(const ExploreScene& scene, const std::string& file);  // false when the file cannot be written
 
 }  // namespace wallslam::sinks

@@ -103,7 +103,7 @@ class ExploreReport : public Node {
       io::write_file_atomic(ctx_.output_dir() / p.get_string("metrics_file"), io::json_text(j) + "\n");
     if (!p.get_string("png_file").empty())
       io::write_atomic(ctx_.output_dir() / p.get_string("png_file"),
-                       [&](const std::string& f) { write_explore_png(scene, f); });
+                       [&](const std::string& f) { return write_explore_png(scene, f); });
   }
 
  private:

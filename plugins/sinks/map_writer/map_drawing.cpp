@@ -55,7 +55,7 @@ const cv::Scalar kSurvey{170, 170, 170}, kTruth{0, 0, 0}, kPath{40, 40, 220}, kW
 
 }  // namespace
 
-void write_map_png(const MapScene& s, const std::string& file) {
+bool write_map_png(const MapScene& s, const std::string& file) {
   const Extent e = extent_of(s);
   canvas::Canvas canvas(e.xmin, e.ymin, e.xmax, e.ymax, s.px_per_m, 60);
   for (const auto& p : s.scan_points) {
@@ -90,10 +90,10 @@ void write_map_png(const MapScene& s, const std::string& file) {
   if (!s.survey.empty()) legend("survey walls", kSurvey);
   if (!s.scan_points.empty()) legend("laser points", {200, 160, 120});
   canvas.scale_bar();
-  canvas.write(file);
+  return canvas.write(file);
 }
 
-void write_map_svg(const MapScene& s, const std::string& file) {
+bool write_map_svg(const MapScene& s, const std::string& file) {
   const Extent e = extent_of(s);
   const double k = s.px_per_m;
   const double w = (e.xmax - e.xmin) * k, h = (e.ymax - e.ymin) * k;
@@ -142,6 +142,8 @@ void write_map_svg(const MapScene& s, const std::string& file) {
                 "<text x=\"%.1f\" y=\"%.1f\" font-family=\"sans-serif\" font-size=\"12\">%g m</text></g>\n",
                 h - 15, 20 + bar * k, h - 15, 28 + bar * k, h - 11, bar);
   out << buf << "</svg>\n";
+  out.close();
+  return !out.fail();
 }
 
 }  // namespace wallslam::sinks

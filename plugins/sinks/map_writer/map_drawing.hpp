@@ -20,7 +20,8 @@ struct MapScene {
   double px_per_m = 4.0;
 };
 
-void write_map_png(const MapScene& scene, const std::string& file);
-void write_map_svg(const MapScene& scene, const std::string& file);
+// False when the file cannot be written.
+bool write_map_png(const MapScene& scene, const std::string& file);
+bool write_map_svg(const MapScene& scene, const std::string& file);
 
 }  // namespace wallslam::sinks

@@ -85,8 +85,8 @@ class MapWriter : public Node {
       if (!truth_.empty()) write_evaluation(as_written, world);
     }
     write_text(p.get_string("json_file"), map::map_to_json(scene.map));
-    write(p.get_string("png_file"), [&](const std::string& f) { write_map_png(scene, f); });
-    write(p.get_string("svg_file"), [&](const std::string& f) { write_map_svg(scene, f); });
+    write(p.get_string("png_file"), [&](const std::string& f) { return write_map_png(scene, f); });
+    write(p.get_string("svg_file"), [&](const std::string& f) { return write_map_svg(scene, f); });
     ctx_.metrics().count("map_walls", static_cast<int64_t>(scene.map.walls.size()));
     ctx_.metrics().count("map_points", static_cast<int64_t>(scene.map.points.size()));
   }

@@ -68,7 +68,7 @@ class OctomapBuilder : public Node {
     }
     const std::string png = ctx_.params().get_string("png_file");
     if (!png.empty()) {
-      io::write_atomic(ctx_.output_dir() / png, [&](const std::string& f) { write_height_png(f); });
+      io::write_atomic(ctx_.output_dir() / png, [&](const std::string& f) { return write_height_png(f); });
     }
   }
 
@@ -119,7 +119,7 @@ class OctomapBuilder : public Node {
   }
 
   // Top of the occupied cells in each column, coloured from low to high.
-  void write_height_png(const std::string& file) const {
+  bool write_height_png(const std::string& file) const {
     double x0, y0, z0, x1, y1, z1;
     tree_.getMetricMin(x0, y0, z0);
     tree_.getMetricMax(x1, y1, z1);
@@ -142,7 +142,7 @@ class OctomapBuilder : public Node {
     char label[96];
     std::snprintf(label, sizeof label, "height %.1f .. %.1f m (blue .. red)", z0, z1);
     cv::putText(out, label, {8, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
-    cv::imwrite(file, out);
+    return cv::imwrite(file, out);
   }
 
   NodeContext& ctx_;

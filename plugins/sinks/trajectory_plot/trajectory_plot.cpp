@@ -84,7 +84,7 @@ class TrajectoryPlot : public Node {
       legend_line(i < int(labels.size()) ? labels[i] : "path", colors[i]);
     }
     canvas.scale_bar();
-    io::write_atomic(ctx_.output_dir() / p.get_string("file"), [&](const std::string& f) { canvas.write(f); });
+    io::write_atomic(ctx_.output_dir() / p.get_string("file"), [&](const std::string& f) { return canvas.write(f); });
   }
 
  private:

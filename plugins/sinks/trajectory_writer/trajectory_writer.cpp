@@ -27,10 +27,7 @@ class TumStream {
     ++count_;
   }
   int64_t count() const { return count_; }
-  void commit() {
-    out_.close();
-    output_->commit();
-  }
+  void commit() { output_->commit(out_); }
 
  private:
   std::unique_ptr<io::AtomicOutput> output_;
@@ -100,8 +97,7 @@ class TrajectoryWriter : public Node {
       stream->commit();
     }
     if (cov_output_) {
-      cov_.close();
-      cov_output_->commit();
+      cov_output_->commit(cov_);
     }
     if (pose_) ctx_.metrics().count("poses", pose_->count());
     if (odometry_) ctx_.metrics().count("odometry_poses", odometry_->count());

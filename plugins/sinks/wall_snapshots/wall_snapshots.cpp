@@ -50,7 +50,7 @@ class WallSnapshots : public Node {
     cv::Mat sheet(rows * px, columns * px, CV_8UC3, cv::Scalar(255, 255, 255));
     for (std::size_t i = 0; i < drawn_.size(); ++i)
       drawn_[i].copyTo(sheet(cv::Rect(int(i % columns) * px, int(i / columns) * px, px, px)));
-    io::write_atomic(ctx_.output_dir() / p.get_string("file"), [&](const std::string& f) { cv::imwrite(f, sheet); });
+    io::write_atomic(ctx_.output_dir() / p.get_string("file"), [&](const std::string& f) { return cv::imwrite(f, sheet); });
     ctx_.metrics().count("panels", static_cast<int64_t>(drawn_.size()));
   }
 

@@ -73,7 +73,7 @@ void render_world(const World& world, const Terrain& terrain, const std::vector<
   canvas.dot({world.start.x, world.start.y}, 1.0, {0, 0, 200}, 4);
   canvas.text(world.name + " (" + std::to_string(world.buildings.size()) + " buildings)", {10, 25});
   canvas.scale_bar();
-  core::io::write_atomic(png, [&](const std::string& f) { canvas.write(f); });
+  core::io::write_atomic(png, [&](const std::string& f) { return canvas.write(f); });
 }
 
 }  // namespace wallslam::sim
