@@ -59,7 +59,7 @@ bool is_supported_transport(const std::string& url) {
   return false;
 }
 
-Bus::Bus(const std::string& url, const std::string& origin) : url_(url) {
+Bus::Bus(const std::string& url, const std::string& origin) : url_(url), origin_(origin) {
   in_process_ = url.rfind("memq://", 0) == 0;
   if (!is_supported_transport(url))
     throw InputError(SourceLocation{origin},
@@ -79,6 +79,7 @@ void Bus::publish(const std::string& channel, const void* data, std::size_t size
   if (lcm_publish(lcm_, channel.c_str(), data, static_cast<unsigned>(size)) != 0)
     throw std::runtime_error("LCM failed to publish on " + channel + " (" + url_ + ")");
   ++published_;
+  last_channel_ = channel;
 }
 
 void Bus::subscribe(const std::string& channel, Handler handler) {
@@ -99,7 +100,13 @@ std::size_t Bus::drain() {
   // Over a network transport, wait a moment of quiet so that messages this
   // process just sent itself have arrived.
   const int quiet_ms = in_process_ ? 0 : 2;
-  while (lcm_handle_timeout(lcm_, quiet_ms) > 0) ++n;
+  while (lcm_handle_timeout(lcm_, quiet_ms) > 0) {
+    if (++n > kMaxMessagesPerDrain)
+      throw InputError(SourceLocation{origin_},
+                       "messages keep coming without a source step (" + std::to_string(kMaxMessagesPerDrain) +
+                           " delivered, the last published on channel '" + last_channel_ +
+                           "'): a loop of channels whose nodes answer every message?");
+  }
   delivered_ += n;
   return n;
 }

@@ -291,9 +291,18 @@ std::string substitute_variables(const std::string& line, const Variables& vars,
 
 namespace {
 
+// Far above any pipeline (the largest shipped one has a few hundred values)
+// or world file (a city block of buildings has tens of thousands).
+constexpr std::size_t kMaxConfigNodes = 2000000;
+constexpr int kMaxConfigDepth = 64;
+
 struct Loader {
   const Variables& vars;
   std::vector<fs::path> stack;  // files being loaded, for include cycles
+  // YAML aliases are expanded into copies: a few lines of anchors referring
+  // to anchors would otherwise expand into billions of nodes.
+  std::size_t nodes = 0;
+  int depth = 0;
 
   ConfigNode load_file(const fs::path& file, const SourceLocation& from) {
     std::ifstream in(file);
@@ -336,6 +345,18 @@ struct Loader {
   }
 
   ConfigNode convert(const YAML::Node& n, const fs::path& file) {
+    if (++nodes > kMaxConfigNodes)
+      throw InputError(where(n, file), "more than " + std::to_string(kMaxConfigNodes) +
+                                           " values once YAML aliases are expanded (aliases nested too deep?)");
+    if (depth >= kMaxConfigDepth)
+      throw InputError(where(n, file), "values nest deeper than " + std::to_string(kMaxConfigDepth) + " levels");
+    ++depth;
+    ConfigNode out = convert_node(n, file);
+    --depth;
+    return out;
+  }
+
+  ConfigNode convert_node(const YAML::Node& n, const fs::path& file) {
     switch (n.Type()) {
       case YAML::NodeType::Scalar: {
         ConfigNode s = ConfigNode::scalar(n.Scalar(), where(n, file));

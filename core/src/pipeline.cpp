@@ -239,6 +239,7 @@ const NodePlan* PipelinePlan::find(const std::string& node) const {
 namespace {
 
 struct ChannelUse {
+  std::string node;
   std::string node_port;  // "slam.motion"
   std::string type_name;
   int64_t type_hash;
@@ -316,7 +317,7 @@ void check_ports(const NodeConfig& node, const PluginSpec& spec, bool publishing
     }
     wiring[port] = channel.text();
     channels[channel.text()].push_back(
-        {node.name + "." + port, p->type_name, p->type_hash, channel.location(), publishing});
+        {node.name, node.name + "." + port, p->type_name, p->type_hash, channel.location(), publishing});
   }
   if (!publishing) {
     for (const auto& p : ports)
@@ -347,6 +348,21 @@ void check_channels(const std::map<std::string, std::vector<ChannelUse>>& channe
                                          " and " + u.type_name + " at " + u.node_port);
     }
   }
+}
+
+// A node that reads a channel it writes would answer its own messages for
+// ever. (Longer loops are how the SLAM nodes talk back to the wall extractor,
+// once a scan; a loop that runs away is stopped by the bus at run time.)
+void check_self_loops(const std::map<std::string, std::vector<ChannelUse>>& channels,
+                      std::vector<InputError>& errors) {
+  for (const auto& [channel, uses] : channels)
+    for (const auto& in : uses)
+      if (!in.publishes)
+        for (const auto& out : uses)
+          if (out.publishes && out.node == in.node)
+            errors.emplace_back(in.where, "subscribes " + in.node_port + ": channel '" + channel +
+                                              "' is written by the same node (" + out.node_port +
+                                              "); a node cannot read its own output");
 }
 
 }  // namespace
@@ -380,6 +396,7 @@ PipelinePlan validate_pipeline(const PipelineConfig& config, const Registry& reg
     plan.nodes.push_back(std::move(np));
   }
   check_channels(channels, all_known, errors);
+  check_self_loops(channels, errors);
   if (!errors.empty()) throw PipelineErrors(std::move(errors));
   return plan;
 }

@@ -115,3 +115,16 @@ TEST(Runner, OnlyNeedsANetworkTransport) {
   options.only = {"sink"};
   EXPECT_THROW(run_pipeline(fake_plan(dir.path()), options), InputError);
 }
+
+TEST(Bus, MessagesThatFeedThemselvesEndTheDrainWithAnError) {
+  Bus bus("memq://", "p.yaml: transport");
+  bus.subscribe("ECHO", [&](const uint8_t* d, std::size_t n) { bus.publish("ECHO", d, n); });
+  uint8_t x = 0;
+  bus.publish("ECHO", &x, 1);
+  try {
+    bus.drain();
+    FAIL() << "the loop was not stopped";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("channel 'ECHO'"), std::string::npos) << e.what();
+  }
+}

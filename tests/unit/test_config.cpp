@@ -133,3 +133,35 @@ TEST(Robot, LaserValuesOutsideTheirRangeAreRefusedWhereTheyStand) {
   EXPECT_NE(robot_error("{ range_max: .inf }").find("expected a number"), std::string::npos);
   EXPECT_NE(robot_error("{ beams: 10000000 }").find("r.yaml:1"), std::string::npos);  // where it stands
 }
+
+TEST(Config, AnAliasBombIsRefusedNotExpanded) {
+  // Nine levels of ten aliases each: a billion values if expanded.
+  std::string text = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 9; ++i) {
+    const std::string prev = "*a" + std::to_string(i - 1);
+    text += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int k = 0; k < 10; ++k) text += prev + (k < 9 ? ", " : "]\n");
+  }
+  try {
+    load_config_text(text, "bomb.yaml", Variables());
+    FAIL() << "the alias bomb was expanded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bomb.yaml:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("aliases"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Config, AFewAliasesAreExpandedAsUsual) {
+  const ConfigNode n = load_config_text("base: &b { x: 1 }\ncopy: *b\n", "a.yaml", Variables());
+  EXPECT_EQ(n.find("copy")->find("x")->text(), "1");
+}
+
+TEST(Config, NestingDeeperThanAnyConfigIsRefused) {
+  const std::string text = "x: " + std::string(100, '[') + std::string(100, ']') + "\n";
+  try {
+    load_config_text(text, "deep.yaml", Variables());
+    FAIL() << "accepted 100 levels";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("deep.yaml:"), std::string::npos) << e.what();
+  }
+}

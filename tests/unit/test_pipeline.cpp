@@ -169,3 +169,13 @@ TEST_F(Fixture, BadOverrides) {
             "'relay' (did you mean 'gain'?)");
   EXPECT_THROW(Override::parse("novalue"), InputError);
 }
+
+TEST_F(Fixture, ANodeThatReadsItsOwnOutputIsRefused) {
+  // The relay's pose output wired back into one of its inputs.
+  const auto e = errors(replace(kGood, "subscribes: { scan: SCAN }\n    publishes: { pose: POSE }",
+                                "subscribes: { scan: SCAN, odometry: POSE }\n    publishes: { pose: POSE }"));
+  bool named = false;
+  for (const auto& m : e)
+    named |= m.find("slam.odometry: channel 'POSE' is written by the same node (slam.pose)") != std::string::npos;
+  EXPECT_TRUE(named) << ::testing::PrintToString(e);
+}

@@ -55,7 +55,11 @@ class Bus {
   // Every channel (recording, bridging).
   void subscribe_all(AnyHandler handler);
 
-  // Delivers queued messages until none is left; returns how many.
+  // Delivers queued messages until none is left; returns how many. Throws
+  // InputError (naming `origin`) when they do not stop coming: a step's
+  // messages are a few dozen, so kMaxMessagesPerDrain means a loop that feeds
+  // itself.
+  static constexpr std::size_t kMaxMessagesPerDrain = 200000;
   std::size_t drain();
   // Waits up to timeout_ms for one message and delivers it; false on timeout.
   bool handle(int timeout_ms);
@@ -67,7 +71,7 @@ class Bus {
   uint64_t messages_delivered() const { return delivered_; }
 
  private:
-  std::string url_;
+  std::string url_, origin_, last_channel_;
   bool in_process_ = true;
   lcm_t* lcm_ = nullptr;
   std::vector<std::unique_ptr<BusSubscriber>> subscribers_;
