@@ -3,7 +3,7 @@
 BUILD ?= build
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test test-sanitize demo install clean
+.PHONY: all deps configure build test test-sanitize fuzz demo install clean
 
 all: build
 
@@ -29,6 +29,18 @@ test-sanitize: deps
 	$(MAKE) build BUILD=$(SANITIZE_BUILD) CMAKE_FLAGS="-DWALLSLAM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo"
 	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j 2
+
+# Coverage-guided fuzzing (clang's libFuzzer, with ASan + UBSan) of every
+# reader of user input, FUZZ_SECONDS per target; findings land in
+# $(FUZZ_BUILD)/fuzz-findings/ and fail the target.
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 300
+FUZZ_TARGETS ?= rawlog carmen pipeline world tum
+fuzz:
+	./scripts/install-deps.sh --fuzz
+	$(MAKE) configure BUILD=$(FUZZ_BUILD) CMAKE_FLAGS="-DWALLSLAM_FUZZ=ON -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo"
+	cmake --build $(FUZZ_BUILD) --target $(addprefix fuzz_,$(FUZZ_TARGETS))
+	./scripts/fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 demo: deps
 	$(MAKE) build

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages that building, testing and the demo need.
+# With --fuzz also clang and its libFuzzer runtime (for `make fuzz`).
 # Idempotent: packages already present are skipped, and apt is not touched
 # at all when nothing is missing. Run as root (or with sudo available).
 set -euo pipefail
@@ -25,6 +26,9 @@ PACKAGES=(
   # tools the tests call
   gzip
 )
+if [ "${1:-}" = "--fuzz" ]; then
+  PACKAGES+=(clang libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

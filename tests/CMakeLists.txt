@@ -19,7 +19,7 @@ add_executable(wallslam_unit_tests ${UNIT_TESTS})
 target_link_libraries(wallslam_unit_tests PRIVATE wallslam_test_support wallslam::mrpt wallslam::sim
   wallslam::dead_reckoning wallslam::walls wallslam::endpoints wallslam::ekf wallslam::cekf wallslam::explore
   wallslam_decision_machine wallslam_explore_graph wallslam::carmen
-  GTest::gtest_main GTest::gmock yaml-cpp)
+  GTest::gtest_main GTest::gmock yaml-cpp wallslam_mutator)
 add_dependencies(wallslam_unit_tests wallslam)
 gtest_discover_tests(wallslam_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
@@ -65,3 +65,4 @@ add_test(NAME eval_features_smoke
   COMMAND eval_features ${CMAKE_SOURCE_DIR}/share/worlds/test_yard.yaml --route ${CMAKE_SOURCE_DIR}/share/worlds/test_yard_route.yaml --scans 40)
 set_tests_properties(eval_features_smoke PROPERTIES TIMEOUT 300 LABELS bench
   PASS_REGULAR_EXPRESSION "\"recall\"")
+add_subdirectory(fuzz)
