@@ -6,6 +6,9 @@
 #include "test_support.hpp"
 #include "wallslam/error.hpp"
 #include "wallslam/mrpt/rawlog.hpp"
+#include "mutator.hpp"
+
+#include <sys/wait.h>
 
 using namespace wallslam::core;
 namespace mrpt_io = wallslam::mrpt_io;
@@ -124,4 +127,71 @@ TEST(Rawlog, GarbageEmptyAndMissingFiles) {
   wallslam::test::write_file(dir / "empty.rawlog", "");
   EXPECT_NE(error_of(dir / "empty.rawlog").find("empty rawlog"), std::string::npos);
   EXPECT_NE(error_of(dir / "missing.rawlog").find("no such rawlog file"), std::string::npos);
+}
+
+namespace {
+
+// Mutant `seed` of MRPT's SENA rawlog (as shipped, or unpacked).
+std::filesystem::path sena_mutant(const TempDir& dir, uint64_t seed, bool unpacked) {
+  std::string bytes;
+  if (unpacked) {
+    const auto r = wallslam::test::run_shell("gzip -dc '" + wallslam::test::sena_rawlog().string() + "'");
+    bytes = r.out;
+  } else {
+    bytes = wallslam::test::read_file(wallslam::test::sena_rawlog());
+  }
+  const auto file = dir / ("mutant_" + std::to_string(seed) + ".rawlog");
+  wallslam::test::write_file(file, wallslam::fuzz::mutate_bytes(bytes, seed).bytes);
+  return file;
+}
+
+struct ReadUntilError {
+  int observations = 0;
+  std::string error;
+};
+
+ReadUntilError read_until_error(const std::filesystem::path& file) {
+  ReadUntilError r;
+  try {
+    mrpt_io::RawlogReader reader(file);
+    mrpt_io::RawlogObservation o;
+    while (reader.next(o)) ++r.observations;
+  } catch (const InputError& e) {
+    r.error = e.what();
+  }
+  return r;
+}
+
+}  // namespace
+
+// Both mutants were found by scripts/mutants.sh: before the decoder ran in a
+// child process, the first killed the whole run (MRPT follows a null pointer)
+// and the second asked for gigabytes.
+TEST(Rawlog, ARecordThatKillsMrptsDeserialiserIsAnErrorAndTheRecordsBeforeItAreKept) {
+  if (wallslam::test::sena_rawlog().empty()) GTEST_SKIP() << "mrpt-common datasets not installed";
+  TempDir dir("rawlog_killer");
+  const auto r = read_until_error(sena_mutant(dir, 1000026, false));
+  EXPECT_NE(r.error.find("record 74 (byte 82066): corrupt rawlog record: MRPT's deserialiser died reading it (SIG"),
+            std::string::npos)
+      << r.error;
+  EXPECT_GE(r.observations, 70);
+}
+
+TEST(Rawlog, ALengthFieldAskingForGigabytesIsAnErrorNotAnExhaustedMachine) {
+  if (wallslam::test::sena_rawlog().empty()) GTEST_SKIP() << "mrpt-common datasets not installed";
+  TempDir dir("rawlog_huge");
+  const auto r = read_until_error(sena_mutant(dir, 1000025, true));
+  EXPECT_NE(r.error.find("record 234 (byte 259506): corrupt rawlog record: "), std::string::npos) << r.error;
+  EXPECT_GE(r.observations, 200);
+}
+
+TEST(Rawlog, AReaderLeftUnfinishedEndsItsDecoder) {
+  if (wallslam::test::sena_rawlog().empty()) GTEST_SKIP() << "mrpt-common datasets not installed";
+  for (int i = 0; i < 50; ++i) {
+    mrpt_io::RawlogReader reader(wallslam::test::sena_rawlog());
+    mrpt_io::RawlogObservation o;
+    ASSERT_TRUE(reader.next(o));
+  }
+  // Each destructor reaped its child: none is left to wait for.
+  EXPECT_EQ(waitpid(-1, nullptr, WNOHANG), -1);
 }

@@ -6,6 +6,13 @@
 // pairs, whose odometry increments are integrated into an odometry pose).
 // Written rawlogs are observations-only and uncompressed, so that the same
 // data give the same bytes.
+//
+// MRPT's deserialiser trusts the bytes it reads (a corrupted length field asks
+// for tens of gigabytes; a corrupted class name leaves a null pointer that it
+// then follows), so the reader runs it in a child process with a memory
+// budget: whatever a record does to the decoder, the reader reports the record
+// and byte offset as corrupt and every observation before it has been handed
+// over.
 
 #include <cstdint>
 #include <deque>
@@ -15,10 +22,6 @@
 #include <variant>
 
 #include "wallslam/messages.hpp"
-
-namespace mrpt::obs {
-class CObservationOdometry;
-}
 
 namespace wallslam::mrpt_io {
 
@@ -43,6 +46,8 @@ class RawlogReader {
  public:
   // Throws InputError if the file cannot be opened.
   explicit RawlogReader(const std::filesystem::path& file);
+  RawlogReader(const RawlogReader&) = delete;
+  RawlogReader& operator=(const RawlogReader&) = delete;
   ~RawlogReader();
 
   // The next observation in file order; false at the end. A corrupt or
@@ -58,14 +63,17 @@ class RawlogReader {
 
  private:
   struct Impl;
-  bool read_record();
+  [[noreturn]] void fail_with_decoder_status();
   std::filesystem::path file_;
   std::unique_ptr<Impl> impl_;
-  std::deque<RawlogObservation> pending_;
-  std::shared_ptr<mrpt::obs::CObservationOdometry> pending_odometry_;
   RawlogFormat format_ = RawlogFormat::Unknown;
-  std::size_t record_ = 0, frame_ = 0, unsupported_ = 0, untimed_ = 0;
+  std::size_t record_ = 0, unsupported_ = 0, untimed_ = 0;
 };
+
+// The most memory (bytes) the decoding of a rawlog may take, beyond what the
+// process had when the reader started: half the machine's memory, at most
+// 1 GiB (a record of a 3-D lidar or a camera pair takes a few MB).
+uint64_t rawlog_decoder_memory_budget();
 
 class RawlogWriter {
  public:

@@ -1,7 +1,9 @@
-#include "wallslam/mrpt/rawlog.hpp"
+// MRPT's deserialiser at work on a rawlog, in this process: the decoding
+// behind RawlogReader, which runs it in a child process so that a record
+// MRPT cannot survive costs the record, not the run.
+#include "rawlog_decoder.hpp"
 
 #include <mrpt/io/CStream.h>
-#include <mrpt/io/CFileOutputStream.h>
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
 #include <mrpt/obs/CSensoryFrame.h>
@@ -11,11 +13,12 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <new>
 
 #include "wallslam/error.hpp"
 #include "wallslam/mrpt/convert.hpp"
 
-namespace wallslam::mrpt_io {
+namespace wallslam::mrpt_io::detail {
 
 using core::InputError;
 using core::SourceLocation;
@@ -46,8 +49,6 @@ static std::string exception_message(const std::string& s) {
   }
   return best.empty() ? std::string("unreadable data") : trim_message(best);
 }
-
-// ----------------------------------------------------------------- reading
 
 // A rawlog as a stream for MRPT's deserializer, gzip-compressed or not.
 // zlib reads both; unlike MRPT's own gz stream it lets a truncated file yield
@@ -109,14 +110,14 @@ class GzReadStream : public mrpt::io::CStream {
   bool at_end_ = false, truncated_ = false, corrupt_ = false;
 };
 
-struct RawlogReader::Impl {
+struct RawlogDecoder::Impl {
   GzReadStream in;
   mrpt::poses::CPose2D odometry;  // integral of the action increments
   bool has_odometry = false;
   int64_t last_utime = 0;
 };
 
-RawlogReader::RawlogReader(const fs::path& file) : file_(file), impl_(std::make_unique<Impl>()) {
+RawlogDecoder::RawlogDecoder(const fs::path& file) : file_(file), impl_(std::make_unique<Impl>()) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec))
     throw InputError(SourceLocation(file.string()), "no such rawlog file");
@@ -124,7 +125,7 @@ RawlogReader::RawlogReader(const fs::path& file) : file_(file), impl_(std::make_
     throw InputError(SourceLocation(file.string()), "cannot open rawlog");
 }
 
-RawlogReader::~RawlogReader() = default;
+RawlogDecoder::~RawlogDecoder() = default;
 
 static bool convert_observation(const CObservation::Ptr& obs, ObservationData& out) {
   if (auto s = std::dynamic_pointer_cast<CObservation2DRangeScan>(obs)) out = to_msg(*s);
@@ -136,7 +137,7 @@ static bool convert_observation(const CObservation::Ptr& obs, ObservationData& o
   return true;
 }
 
-bool RawlogReader::read_record() {
+bool RawlogDecoder::read_record() {
   const uint64_t offset = impl_->in.getPosition();
   const auto where = [&] {
     return SourceLocation(file_.string(), 0, 0,
@@ -148,6 +149,7 @@ bool RawlogReader::read_record() {
     if (record_ == 0) throw InputError(where(), "empty rawlog: no records");
     return false;
   }
+  if (on_record) on_record(record_, offset);
   mrpt::serialization::CSerializable::Ptr object;
   try {
     auto archive = mrpt::serialization::archiveFrom(impl_->in);
@@ -155,6 +157,8 @@ bool RawlogReader::read_record() {
   } catch (const mrpt::serialization::CExceptionEOF&) {
     throw InputError(where(), impl_->in.corrupt() ? "compressed rawlog is corrupt"
                                                   : "rawlog ends in the middle of a record (truncated file)");
+  } catch (const std::bad_alloc&) {
+    throw InputError(where(), "corrupt rawlog record: a length field asks for more memory than a record may use");
   } catch (const std::exception& e) {
     if (impl_->in.at_end() && !impl_->in.corrupt())
       throw InputError(where(), "rawlog ends in the middle of a record (truncated file)");
@@ -192,10 +196,11 @@ bool RawlogReader::read_record() {
     for (const auto& a : *actions) {
       auto move = std::dynamic_pointer_cast<CActionRobotMovement2D>(a.get_ptr());
       if (!move) continue;
+      const bool from_odometry = move->estimationMethod == CActionRobotMovement2D::emOdometry;
+      if (!from_odometry && !move->poseChange)
+        throw InputError(where(), "corrupt rawlog record: a robot movement without its pose change");
       const mrpt::poses::CPose2D increment =
-          move->estimationMethod == CActionRobotMovement2D::emOdometry
-              ? move->rawOdometryIncrementReading
-              : move->poseChange->getMeanVal();
+          from_odometry ? move->rawOdometryIncrementReading : move->poseChange->getMeanVal();
       impl_->odometry = impl_->odometry + increment;
       impl_->has_odometry = true;
       auto odo = CObservationOdometry::Create();
@@ -225,7 +230,7 @@ bool RawlogReader::read_record() {
   return true;
 }
 
-bool RawlogReader::next(RawlogObservation& out) {
+bool RawlogDecoder::next(RawlogObservation& out) {
   while (pending_.empty()) {
     if (!read_record()) {
       if (pending_odometry_) {
@@ -249,50 +254,4 @@ bool RawlogReader::next(RawlogObservation& out) {
   return true;
 }
 
-// ----------------------------------------------------------------- writing
-
-struct RawlogWriter::Impl {
-  mrpt::io::CFileOutputStream out;
-};
-
-RawlogWriter::RawlogWriter(const fs::path& file) : impl_(std::make_unique<Impl>()) {
-  if (file.has_parent_path()) fs::create_directories(file.parent_path());
-  if (!impl_->out.open(file.string()))
-    throw InputError(SourceLocation(file.string()), "cannot create rawlog");
-}
-
-RawlogWriter::~RawlogWriter() { close(); }
-
-template <class Ptr>
-static void write_object(mrpt::io::CFileOutputStream& out, const Ptr& obs, const std::string& label) {
-  obs->sensorLabel = label;
-  auto archive = mrpt::serialization::archiveFrom(out);
-  archive << *obs;
-}
-
-void RawlogWriter::write(const msgs::laser_scan_t& m, const std::string& label) {
-  write_object(impl_->out, to_mrpt(m), label);
-  ++written_;
-}
-void RawlogWriter::write(const msgs::odometry_t& m, const std::string& label) {
-  write_object(impl_->out, to_mrpt(m), label);
-  ++written_;
-}
-void RawlogWriter::write(const msgs::imu_t& m, const std::string& label) {
-  write_object(impl_->out, to_mrpt(m), label);
-  ++written_;
-}
-void RawlogWriter::write(const msgs::sonar_ring_t& m, const std::string& label) {
-  write_object(impl_->out, to_mrpt(m), label);
-  ++written_;
-}
-void RawlogWriter::write(const msgs::landmark_observations_t& m, const std::string& label) {
-  write_object(impl_->out, to_mrpt(m), label);
-  ++written_;
-}
-
-void RawlogWriter::close() {
-  if (impl_ && impl_->out.fileOpenCorrectly()) impl_->out.close();
-}
-
-}  // namespace wallslam::mrpt_io
+}  // namespace wallslam::mrpt_io::detail

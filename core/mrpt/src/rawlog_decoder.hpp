@@ -1,0 +1,50 @@
+#pragma once
+// A rawlog decoded by MRPT's deserialiser in the calling process. Private to
+// libwallslam_mrpt: users read rawlogs through RawlogReader, which runs this
+// decoder in a child process.
+
+#include <cstdint>
+#include <deque>
+#include <filesystem>
+#include <functional>
+#include <memory>
+
+#include "wallslam/mrpt/rawlog.hpp"
+
+namespace mrpt::obs {
+class CObservationOdometry;
+}
+
+namespace wallslam::mrpt_io::detail {
+
+class RawlogDecoder {
+ public:
+  // Throws InputError if the file cannot be opened.
+  explicit RawlogDecoder(const std::filesystem::path& file);
+  ~RawlogDecoder();
+
+  // The next observation in file order; false at the end. A corrupt or
+  // truncated record throws InputError naming the record and byte offset.
+  bool next(RawlogObservation& out);
+
+  // Called with a record's index and byte offset before MRPT reads it, so that
+  // whoever watches knows where a decoder that dies was.
+  std::function<void(std::size_t record, uint64_t offset)> on_record;
+
+  RawlogFormat format() const { return format_; }
+  std::size_t records_read() const { return record_; }
+  std::size_t unsupported() const { return unsupported_; }
+  std::size_t untimed() const { return untimed_; }
+
+ private:
+  struct Impl;
+  bool read_record();
+  std::filesystem::path file_;
+  std::unique_ptr<Impl> impl_;
+  std::deque<RawlogObservation> pending_;
+  std::shared_ptr<mrpt::obs::CObservationOdometry> pending_odometry_;
+  RawlogFormat format_ = RawlogFormat::Unknown;
+  std::size_t record_ = 0, frame_ = 0, unsupported_ = 0, untimed_ = 0;
+};
+
+}  // namespace wallslam::mrpt_io::detail
