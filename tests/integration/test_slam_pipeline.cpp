@@ -141,14 +141,13 @@ namespace {
 // e.g. "-INT") one after another `gap` seconds apart, the first once its
 // progress report has counted `steps` source steps (not after a time: a
 // loaded machine gets there later, and the verdict must not change).
-CommandResult interrupted_run(const TempDir& dir, const std::vector<std::string>& signals, int steps, double gap) {
+CommandResult interrupted_run(const TempDir& dir, const std::vector<std::string>& signals, int steps) {
   const std::string progress = (dir / "progress.txt").string();
   std::string cmd = "'" + cli().string() + "' run '" + (share_dir() / "pipelines/slam_sim.yaml").string() +
                     "' --out '" + (dir / "run").string() + "' --progress 2> '" + progress + "' & pid=$!; " +
                     "for i in $(seq 1 6000); do grep -q ', " + std::to_string(steps) + " steps' '" + progress +
                     "' && break; kill -0 $pid 2>/dev/null || break; sleep 0.05; done";
-  for (std::size_t i = 0; i < signals.size(); ++i)
-    cmd += (i ? "; sleep " + std::to_string(gap) : std::string()) + "; kill " + signals[i] + " $pid";
+  for (const auto& signal : signals) cmd += "; kill " + signal + " $pid";
   cmd += "; wait $pid";
   return run_shell(cmd);
 }
@@ -160,7 +159,7 @@ TEST(SlamPipeline, AnInterruptedRunWritesWhatItHas) {
   // it), every sink still writes its files, and metrics.json says the run
   // was interrupted.
   TempDir dir("slam_interrupted");
-  const auto r = interrupted_run(dir, {"-INT"}, 2000, 0);
+  const auto r = interrupted_run(dir, {"-INT"}, 2000);
   EXPECT_EQ(r.exit_code, 130) << r.err;
   const auto m = nlohmann::json::parse(read_file(dir / "run" / "metrics.json"));
   EXPECT_TRUE(m["interrupted"].get<bool>());
@@ -169,14 +168,4 @@ TEST(SlamPipeline, AnInterruptedRunWritesWhatItHas) {
   for (const char* f : {"slam.tum", "ground_truth.tum", "map.json", "map.png", "map.3Dscene", "octomap.bt"})
     EXPECT_GT(std::filesystem::file_size(dir / "run" / f), 0u) << f;
   EXPECT_NO_THROW(nlohmann::json::parse(read_file(dir / "run" / "map.json")));
-}
-
-TEST(SlamPipeline, ASecondInterruptEndsTheRunAtOnce) {
-  TempDir dir("slam_interrupted_twice");
-  // The second comes while the sinks are still writing (the OctoMap alone
-  // takes longer than the gap): the process ends there, before metrics.json,
-  // which is written last.
-  const auto r = interrupted_run(dir, {"-INT", "-INT"}, 2000, 0.05);
-  EXPECT_EQ(r.exit_code, 130) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(dir / "run" / "metrics.json"));
 }

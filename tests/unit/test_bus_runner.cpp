@@ -1,4 +1,8 @@
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 
 #include "fake_plugins.hpp"
 #include "test_support.hpp"
@@ -127,4 +131,22 @@ TEST(Bus, MessagesThatFeedThemselvesEndTheDrainWithAnError) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("channel 'ECHO'"), std::string::npos) << e.what();
   }
+}
+
+// The first interrupt asks the run to stop after its step; a second one,
+// while that is pending, ends the process there and then (exit 128 + signal).
+TEST(Runner, ASecondInterruptEndsTheProcessAtOnce) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    interrupt_flag() = false;
+    install_interrupt_handlers();
+    raise(SIGINT);
+    if (!interrupt_flag()) _exit(3);  // the first one must only ask
+    raise(SIGINT);
+    _exit(4);  // not reached
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
 }
