@@ -6,12 +6,13 @@
 #include "commands.hpp"
 #include "wallslam/error.hpp"
 #include "wallslam/pipeline.hpp"
+#include "wallslam/strings.hpp"
 
 namespace wallslam::app {
 
 void print_error(const std::string& message) {
   // One line per problem; multi-line messages are several problems.
-  std::cerr << "wallslam: error: " << message << "\n";
+  std::cerr << "wallslam: error: " << wallslam::core::printable(message) << "\n";
 }
 
 }  // namespace wallslam::app

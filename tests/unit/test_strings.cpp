@@ -22,3 +22,12 @@ TEST(Strings, SplitJoinTrim) {
   EXPECT_EQ(join({"a", "b"}, ", "), "a, b");
   EXPECT_EQ(trim("  x y \t"), "x y");
 }
+
+TEST(Strings, PrintableKeepsTextAndEscapesBinary) {
+  using wallslam::core::printable;
+  EXPECT_EQ(printable("plain text, line 2\nnext"), "plain text, line 2\nnext");
+  EXPECT_EQ(printable("caf\xc3\xa9 \xe2\x82\xac"), "caf\xc3\xa9 \xe2\x82\xac");  // UTF-8 kept
+  EXPECT_EQ(printable(std::string("C\x01\xff\xc3(", 5)), "C\\x01\\xff\\xc3(");
+  EXPECT_EQ(printable(std::string("a\0b", 3)), "a\\x00b");
+  EXPECT_EQ(printable("\x1b[31mred"), "\\x1b[31mred");
+}

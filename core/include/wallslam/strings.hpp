@@ -21,4 +21,9 @@ std::vector<std::string> split(std::string_view text, char separator);
 std::string join(const std::vector<std::string>& parts, std::string_view separator);
 std::string trim(std::string_view text);
 
+// `text` safe to print on a terminal: valid UTF-8 and line breaks kept,
+// control characters and bytes that are not UTF-8 (a corrupted class name
+// quoted in an error) written as \xNN.
+std::string printable(std::string_view text);
+
 }  // namespace wallslam::core
