@@ -65,7 +65,7 @@ one_run() {
     rc=$?
     rm -f "$file"
   fi
-  last=$(grep -v '^\s*$' "$dir/stderr" | tail -n 1 | tr -d '\r' | cut -c1-300)
+  last=$(grep -av '^\s*$' "$dir/stderr" | tail -n 1 | tr -d '\r' | cut -c1-300)
   if [ "$rc" -eq 0 ]; then cls=ran
   elif [ "$rc" -eq 124 ] || [ "$rc" -eq 137 ]; then cls=hang
   elif { [ "$rc" -eq 1 ] || [ "$rc" -eq 2 ]; } && [[ "$last" == "wallslam: error: "* ]]; then cls=refused
@@ -91,7 +91,7 @@ bad=0
 for kind in rawlog yaml; do
   line="mutants $kind:"
   for cls in ran refused crash hang; do
-    n=$(grep -c "^$kind,[0-9]*,$cls," "$OUT/mutants.csv")
+    n=$(grep -ac "^$kind,[0-9]*,$cls," "$OUT/mutants.csv")
     line="$line $n $cls"
     if [ "$cls" = crash ] || [ "$cls" = hang ]; then bad=$((bad + n)); fi
   done

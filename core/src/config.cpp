@@ -295,6 +295,7 @@ namespace {
 // or world file (a city block of buildings has tens of thousands).
 constexpr std::size_t kMaxConfigNodes = 2000000;
 constexpr int kMaxConfigDepth = 64;
+constexpr std::uintmax_t kMaxConfigFileBytes = std::uintmax_t{64} << 20;
 
 struct Loader {
   const Variables& vars;
@@ -305,6 +306,13 @@ struct Loader {
   int depth = 0;
 
   ConfigNode load_file(const fs::path& file, const SourceLocation& from) {
+    // A device (/dev/zero) or a folder would be read for ever or not at all.
+    std::error_code ec;
+    if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
+      throw InputError(from, "'" + file.string() + "' is not a regular file");
+    if (fs::exists(file, ec) && fs::file_size(file, ec) > kMaxConfigFileBytes)
+      throw InputError(from, "'" + file.string() + "' is larger than " +
+                                 std::to_string(kMaxConfigFileBytes >> 20) + " MB: not a config file");
     std::ifstream in(file);
     if (!in) throw InputError(from, "cannot read file '" + file.string() + "'");
     std::stringstream ss;

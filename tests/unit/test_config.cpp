@@ -165,3 +165,13 @@ TEST(Config, NestingDeeperThanAnyConfigIsRefused) {
     EXPECT_NE(std::string(e.what()).find("deep.yaml:"), std::string::npos) << e.what();
   }
 }
+
+TEST(Config, AnIncludeOfADeviceIsRefusedNotReadForEver) {
+  try {
+    load_config_text("robot: $include{/dev/zero}\n", "p.yaml", Variables());
+    FAIL() << "included /dev/zero";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("p.yaml:1:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
+}
