@@ -24,6 +24,9 @@ for t in "$@"; do
   [ -d "$BUILD/tests/fuzz/corpus_$t" ] && seeds+=("$BUILD/tests/fuzz/corpus_$t")
   log="$BUILD/fuzz-findings/$t.log"
   before=$(ls "$BUILD/fuzz-findings" | grep -c "^$t-" || true)
+  # A record that asks the allocator for too much is a clean error in the
+  # product (std::bad_alloc), so it is here too.
+  ASAN_OPTIONS="allocator_may_return_null=1:${ASAN_OPTIONS:-}" \
   "$bin" "$work" "${seeds[@]}" -max_total_time="$SECONDS_EACH" -timeout=30 -rss_limit_mb=6144 \
     -artifact_prefix="$BUILD/fuzz-findings/$t-" -print_final_stats=1 > "$log" 2>&1
   rc=$?

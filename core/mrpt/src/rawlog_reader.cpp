@@ -165,9 +165,20 @@ void limit_memory() {
   setrlimit(RLIMIT_AS, &limit);
 }
 
+// A sanitizer's death callback, when the process has one (a fuzzer's).
+extern "C" void __sanitizer_set_death_callback(void (*)(void)) __attribute__((weak));
+
+// The child dies quietly: its death is the reader's to report, not the
+// parent's crash handlers' (a fuzzer would take it for a crash of its own).
+void quiet_crash_handlers() {
+  if (&__sanitizer_set_death_callback != nullptr) __sanitizer_set_death_callback(nullptr);
+  for (const int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT}) signal(sig, SIG_DFL);
+}
+
 [[noreturn]] void run_decoder(const fs::path& file, int fd, pid_t parent) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (getppid() != parent) _exit(0);
+  quiet_crash_handlers();
   // An interrupt is the reader's to handle; it ends the child when it is done.
   signal(SIGINT, SIG_IGN);
   signal(SIGTERM, SIG_DFL);
@@ -206,8 +217,8 @@ std::string describe_end(int status) {
     const char* name = sigabbrev_np(sig);
     return std::string("MRPT's deserialiser died reading it (SIG") + (name ? name : std::to_string(sig)) + ")";
   }
-  if (WIFEXITED(status)) return "the decoder ended early (exit status " + std::to_string(WEXITSTATUS(status)) + ")";
-  return "the decoder ended early";
+  if (WIFEXITED(status)) return "MRPT's deserialiser died reading it (exit status " + std::to_string(WEXITSTATUS(status)) + ")";
+  return "MRPT's deserialiser died reading it";
 }
 
 }  // namespace
