@@ -37,7 +37,7 @@ if [ ! -f "$SENA" ]; then
 fi
 
 rm -rf "$OUT"
-mkdir -p "$OUT/work"
+mkdir -p "$OUT/runs"
 # The pipelines, with the worlds and robots they include, in a copy the
 # mutants live in (relative paths resolve as in share/).
 cp -r share "$OUT/share"
@@ -47,7 +47,7 @@ mapfile -t PIPELINES < <(cd "$OUT/share/pipelines" && ls *.yaml | sort)
 
 # one_run KIND INDEX: makes mutant INDEX of KIND, runs it, prints a CSV row.
 one_run() {
-  local kind="$1" i="$2" s=$((SEED * 1000003 + $2)) dir="$OUT/work/$1_$2" mutation rc cls last
+  local kind="$1" i="$2" s=$((SEED * 1000003 + $2)) dir="$OUT/runs/$1_$2" mutation rc cls last
   mkdir -p "$dir"
   if [ "$kind" = rawlog ]; then
     local base="$OUT/sena.rawlog"
@@ -98,6 +98,6 @@ for kind in rawlog yaml; do
   echo "$line"
 done
 if [ "$bad" -gt 0 ]; then
-  echo "mutants: $bad crashes or hangs; see $OUT/mutants.csv and $OUT/work/" >&2
+  echo "mutants: $bad crashes or hangs; see $OUT/mutants.csv and $OUT/runs/" >&2
   exit 1
 fi
