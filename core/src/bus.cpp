@@ -79,7 +79,6 @@ void Bus::publish(const std::string& channel, const void* data, std::size_t size
   if (lcm_publish(lcm_, channel.c_str(), data, static_cast<unsigned>(size)) != 0)
     throw std::runtime_error("LCM failed to publish on " + channel + " (" + url_ + ")");
   ++published_;
-  last_channel_ = channel;
 }
 
 void Bus::subscribe(const std::string& channel, Handler handler) {
@@ -100,15 +99,24 @@ std::size_t Bus::drain() {
   // Over a network transport, wait a moment of quiet so that messages this
   // process just sent itself have arrived.
   const int quiet_ms = in_process_ ? 0 : 2;
-  while (lcm_handle_timeout(lcm_, quiet_ms) > 0) {
-    if (++n > kMaxMessagesPerDrain)
-      throw InputError(SourceLocation{origin_},
-                       "messages keep coming without a source step (" + std::to_string(kMaxMessagesPerDrain) +
-                           " delivered, the last published on channel '" + last_channel_ +
-                           "'): a loop of channels whose nodes answer every message?");
-  }
+  while (lcm_handle_timeout(lcm_, quiet_ms) > 0)
+    if (++n > kMaxMessagesPerDrain) throw_runaway();
   delivered_ += n;
   return n;
+}
+
+// Which channel keeps going is only looked up once the drain has run away
+// (one more message, watched): publishing and delivering pay nothing for it.
+void Bus::throw_runaway() {
+  std::string channel = "?";
+  lcm_subscription_t* watch = lcm_subscribe(
+      lcm_, ".*", [](const lcm_recv_buf_t*, const char* c, void* out) { *static_cast<std::string*>(out) = c; },
+      &channel);
+  lcm_handle_timeout(lcm_, 0);
+  lcm_unsubscribe(lcm_, watch);
+  throw InputError(SourceLocation{origin_}, "messages keep coming without a source step (" +
+                                                std::to_string(kMaxMessagesPerDrain) + " delivered, still on channel '" +
+                                                channel + "'): a loop of channels whose nodes answer every message?");
 }
 
 bool Bus::handle(int timeout_ms) {

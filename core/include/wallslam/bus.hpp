@@ -71,7 +71,8 @@ class Bus {
   uint64_t messages_delivered() const { return delivered_; }
 
  private:
-  std::string url_, origin_, last_channel_;
+  [[noreturn]] void throw_runaway();
+  std::string url_, origin_;
   bool in_process_ = true;
   lcm_t* lcm_ = nullptr;
   std::vector<std::unique_ptr<BusSubscriber>> subscribers_;

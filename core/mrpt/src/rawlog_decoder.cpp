@@ -141,15 +141,15 @@ bool RawlogDecoder::read_record() {
   const uint64_t offset = impl_->in.getPosition();
   const auto where = [&] {
     return SourceLocation(file_.string(), 0, 0,
-                          "record " + std::to_string(record_) + " (byte " + std::to_string(offset) + ")");
+                          "record " + std::to_string(counts_.records) + " (byte " + std::to_string(offset) + ")");
   };
   if (impl_->in.at_end()) {
     if (impl_->in.truncated()) throw InputError(where(), "compressed rawlog is truncated");
     if (impl_->in.corrupt()) throw InputError(where(), "compressed rawlog is corrupt");
-    if (record_ == 0) throw InputError(where(), "empty rawlog: no records");
+    if (counts_.records == 0) throw InputError(where(), "empty rawlog: no records");
     return false;
   }
-  if (on_record) on_record(record_, offset);
+  if (on_record) on_record(offset);
   mrpt::serialization::CSerializable::Ptr object;
   try {
     auto archive = mrpt::serialization::archiveFrom(impl_->in);
@@ -165,21 +165,21 @@ bool RawlogDecoder::read_record() {
     throw InputError(where(), "corrupt rawlog record: " + exception_message(e.what()));
   }
   if (!object) throw InputError(where(), "corrupt rawlog record: empty object");
-  const std::size_t record = record_++;
+  const std::size_t record = counts_.records++;
   auto push = [&](const CObservation::Ptr& obs) {
     RawlogObservation o;
     if (!convert_observation(obs, o.data)) {
-      ++unsupported_;
+      ++counts_.unsupported;
       return;
     }
     o.label = obs->sensorLabel;
     o.record = record;
-    o.frame = format_ == RawlogFormat::ObservationsOnly ? record : frame_;
+    o.frame = counts_.format == RawlogFormat::ObservationsOnly ? record : frame_;
     if (valid_time(obs->timestamp)) {
       o.utime = to_utime(obs->timestamp);
     } else {
       o.utime = impl_->last_utime;
-      ++untimed_;
+      ++counts_.untimed;
     }
     impl_->last_utime = std::max(impl_->last_utime, o.utime);
     std::visit([&](auto& m) { m.utime = o.utime; }, o.data);
@@ -187,10 +187,10 @@ bool RawlogDecoder::read_record() {
   };
 
   if (auto obs = std::dynamic_pointer_cast<CObservation>(object)) {
-    if (format_ == RawlogFormat::Unknown) format_ = RawlogFormat::ObservationsOnly;
+    if (counts_.format == RawlogFormat::Unknown) counts_.format = RawlogFormat::ObservationsOnly;
     push(obs);
   } else if (auto actions = std::dynamic_pointer_cast<CActionCollection>(object)) {
-    format_ = RawlogFormat::ActionsSensoryFrames;
+    counts_.format = RawlogFormat::ActionsSensoryFrames;
     // The odometry reading of this step: integrate the increment. Its time is
     // the action's, or (when the action has none) that of the frame after it.
     for (const auto& a : *actions) {
@@ -212,7 +212,7 @@ bool RawlogDecoder::read_record() {
       break;
     }
   } else if (auto frame = std::dynamic_pointer_cast<CSensoryFrame>(object)) {
-    format_ = RawlogFormat::ActionsSensoryFrames;
+    counts_.format = RawlogFormat::ActionsSensoryFrames;
     if (pending_odometry_) {
       // Timestamp it with the earliest observation of the frame.
       mrpt::Clock::time_point t{};
@@ -225,7 +225,7 @@ bool RawlogDecoder::read_record() {
     for (const auto& obs : *frame) push(obs);
     ++frame_;
   } else {
-    ++unsupported_;
+    ++counts_.unsupported;
   }
   return true;
 }
@@ -236,7 +236,7 @@ bool RawlogDecoder::next(RawlogObservation& out) {
       if (pending_odometry_) {
         RawlogObservation o;
         o.label = "ODOMETRY";
-        o.record = record_;
+        o.record = counts_.records;
         o.frame = frame_;
         o.utime = impl_->last_utime;
         msgs::odometry_t m = to_msg(*pending_odometry_);

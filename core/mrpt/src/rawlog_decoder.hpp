@@ -27,14 +27,12 @@ class RawlogDecoder {
   // truncated record throws InputError naming the record and byte offset.
   bool next(RawlogObservation& out);
 
-  // Called with a record's index and byte offset before MRPT reads it, so that
-  // whoever watches knows where a decoder that dies was.
-  std::function<void(std::size_t record, uint64_t offset)> on_record;
+  // Called with a record's byte offset before MRPT reads it (its index is
+  // counts().records), so that whoever watches knows where a decoder that
+  // dies was.
+  std::function<void(uint64_t offset)> on_record;
 
-  RawlogFormat format() const { return format_; }
-  std::size_t records_read() const { return record_; }
-  std::size_t unsupported() const { return unsupported_; }
-  std::size_t untimed() const { return untimed_; }
+  const RawlogCounts& counts() const { return counts_; }
 
  private:
   struct Impl;
@@ -43,8 +41,8 @@ class RawlogDecoder {
   std::unique_ptr<Impl> impl_;
   std::deque<RawlogObservation> pending_;
   std::shared_ptr<mrpt::obs::CObservationOdometry> pending_odometry_;
-  RawlogFormat format_ = RawlogFormat::Unknown;
-  std::size_t record_ = 0, frame_ = 0, unsupported_ = 0, untimed_ = 0;
+  RawlogCounts counts_;
+  std::size_t frame_ = 0;
 };
 
 }  // namespace wallslam::mrpt_io::detail

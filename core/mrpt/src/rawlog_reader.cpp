@@ -4,10 +4,10 @@
 // ends the reading with an error naming that record instead of ending the run.
 //
 // Frames, child to parent, in this machine's byte order:
-//   'R' record index, byte offset, format, unsupported, untimed (before MRPT reads it)
+//   'R' byte offset, counts so far (before MRPT reads the record)
 //   'O' kind, label, utime, record, frame, LCM-encoded message
 //   'E' where, problem (the decoder's InputError)
-//   'Z' format, records, unsupported, untimed (the end of the rawlog)
+//   'Z' counts (the end of the rawlog)
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -116,12 +116,6 @@ class FrameReader {
   std::size_t pos_ = 0, end_ = 0;
 };
 
-void put_counters(FrameWriter& out, const detail::RawlogDecoder& d) {
-  out.put(static_cast<uint8_t>(d.format()));
-  out.put(static_cast<uint64_t>(d.unsupported()));
-  out.put(static_cast<uint64_t>(d.untimed()));
-}
-
 void put_observation(FrameWriter& out, const RawlogObservation& o) {
   std::vector<char> payload;
   std::visit(
@@ -187,17 +181,15 @@ void quiet_crash_handlers() {
   FrameWriter out(fd);
   try {
     detail::RawlogDecoder decoder(file);
-    decoder.on_record = [&](std::size_t record, uint64_t offset) {
+    decoder.on_record = [&](uint64_t offset) {
       out.put('R');
-      out.put(static_cast<uint64_t>(record));
       out.put(offset);
-      put_counters(out, decoder);
+      out.put(decoder.counts());
     };
     RawlogObservation o;
     while (decoder.next(o)) put_observation(out, o);
     out.put('Z');
-    out.put(static_cast<uint64_t>(decoder.records_read()));
-    put_counters(out, decoder);
+    out.put(decoder.counts());
   } catch (const InputError& e) {
     out.put('E');
     out.put_string(e.location().where);
@@ -233,7 +225,7 @@ struct RawlogReader::Impl {
   pid_t child = -1;
   int fd = -1;
   std::unique_ptr<FrameReader> in;
-  uint64_t record = 0, offset = 0;  // the record the decoder is on
+  uint64_t offset = 0;  // of the record the decoder is on
   bool finished = false;
 
   void reap(int* status) {
@@ -286,28 +278,19 @@ void RawlogReader::fail_with_decoder_status() {
   int status = 0;
   impl_->reap(&status);
   impl_->finished = true;
-  const std::string where = "record " + std::to_string(impl_->record) + " (byte " + std::to_string(impl_->offset) + ")";
+  const std::string where =
+      "record " + std::to_string(counts_.records) + " (byte " + std::to_string(impl_->offset) + ")";
   throw InputError(SourceLocation(file_.string(), 0, 0, where), "corrupt rawlog record: " + describe_end(status));
 }
 
 bool RawlogReader::next(RawlogObservation& out) {
   if (impl_->finished) return false;
   FrameReader& in = *impl_->in;
-  const auto counters = [&] {
-    uint8_t format = 0;
-    uint64_t unsupported = 0, untimed = 0;
-    if (!in.get(format) || !in.get(unsupported) || !in.get(untimed)) fail_with_decoder_status();
-    format_ = static_cast<RawlogFormat>(format);
-    unsupported_ = unsupported;
-    untimed_ = untimed;
-  };
   for (;;) {
     char tag = 0;
     if (!in.get(tag)) fail_with_decoder_status();
     if (tag == 'R') {
-      if (!in.get(impl_->record) || !in.get(impl_->offset)) fail_with_decoder_status();
-      record_ = impl_->record;
-      counters();
+      if (!in.get(impl_->offset) || !in.get(counts_)) fail_with_decoder_status();
     } else if (tag == 'O') {
       uint8_t kind = 0;
       uint64_t record = 0, frame = 0;
@@ -327,10 +310,7 @@ bool RawlogReader::next(RawlogObservation& out) {
       impl_->finished = true;
       throw InputError(SourceLocation(file_.string(), 0, 0, where), problem);
     } else if (tag == 'Z') {
-      uint64_t records = 0;
-      if (!in.get(records)) fail_with_decoder_status();
-      record_ = records;
-      counters();
+      if (!in.get(counts_)) fail_with_decoder_status();
       impl_->reap(nullptr);
       impl_->finished = true;
       return false;

@@ -42,6 +42,14 @@ struct RawlogObservation {
 
 enum class RawlogFormat { Unknown, ObservationsOnly, ActionsSensoryFrames };
 
+// What a reading has met so far.
+struct RawlogCounts {
+  RawlogFormat format = RawlogFormat::Unknown;
+  std::size_t records = 0;      // records read
+  std::size_t unsupported = 0;  // objects of kinds the bus has no message for (images, GPS, ...)
+  std::size_t untimed = 0;      // records with no valid timestamp, given one from their neighbours
+};
+
 class RawlogReader {
  public:
   // Throws InputError if the file cannot be opened.
@@ -54,20 +62,17 @@ class RawlogReader {
   // truncated record throws InputError naming the record and byte offset.
   bool next(RawlogObservation& out);
 
-  RawlogFormat format() const { return format_; }
-  std::size_t records_read() const { return record_; }
-  // Objects of kinds the bus has no message for (images, GPS, ...).
-  std::size_t unsupported() const { return unsupported_; }
-  // Records with no valid timestamp, given one from their neighbours.
-  std::size_t untimed() const { return untimed_; }
+  RawlogFormat format() const { return counts_.format; }
+  std::size_t records_read() const { return counts_.records; }
+  std::size_t unsupported() const { return counts_.unsupported; }
+  std::size_t untimed() const { return counts_.untimed; }
 
  private:
   struct Impl;
   [[noreturn]] void fail_with_decoder_status();
   std::filesystem::path file_;
   std::unique_ptr<Impl> impl_;
-  RawlogFormat format_ = RawlogFormat::Unknown;
-  std::size_t record_ = 0, unsupported_ = 0, untimed_ = 0;
+  RawlogCounts counts_;
 };
 
 // The most memory (bytes) the decoding of a rawlog may take, beyond what the
