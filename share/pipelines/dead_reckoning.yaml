@@ -16,17 +16,17 @@ nodes:
     publishes: { scan: SCAN, odometry: ODOM, imu: IMU, ground_truth: GROUND_TRUTH }
   - name: fused
     plugin: odometry_inertial
-    params: { mode: fused, calibration_file: dr_fused.csv }
+    params: { glitch_speed_factor: 2, mode: fused, calibration_file: dr_fused.csv }
     subscribes: { odometry: ODOM, imu: IMU, scan: SCAN, ground_truth: GROUND_TRUTH }
     publishes: { motion: MOTION, pose: DR_FUSED }
   - name: odometry_only
     plugin: odometry_inertial
-    params: { mode: odometry_only }
+    params: { glitch_speed_factor: 2, mode: odometry_only }
     subscribes: { odometry: ODOM, imu: IMU, scan: SCAN }
     publishes: { motion: MOTION_ODOMETRY, pose: DR_ODOMETRY }
   - name: inertial_heading
     plugin: odometry_inertial
-    params: { mode: inertial_heading }
+    params: { glitch_speed_factor: 2, mode: inertial_heading }
     subscribes: { odometry: ODOM, imu: IMU, scan: SCAN }
     publishes: { motion: MOTION_INERTIAL, pose: DR_INERTIAL }
   - name: truth

@@ -15,6 +15,7 @@ nodes:
     publishes: { scan: SCAN, odometry: ODOM, imu: IMU, sonar: SONAR, ground_truth: GROUND_TRUTH, status: SIM_STATUS }
   - name: dead_reckoning
     plugin: odometry_inertial
+    params: { glitch_speed_factor: 2 }  # encoder glitches: the robot profile gives the top speed
     subscribes: { odometry: ODOM, imu: IMU, scan: SCAN }
     publishes: { motion: MOTION }
   - name: walls

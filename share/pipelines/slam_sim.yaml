@@ -17,6 +17,7 @@ nodes:
     publishes: { scan: SCAN, odometry: ODOM, imu: IMU, ground_truth: GROUND_TRUTH }
   - name: dead_reckoning
     plugin: odometry_inertial
+    params: { glitch_speed_factor: 2 }  # encoder glitches: the robot profile gives the top speed
     subscribes: { odometry: ODOM, imu: IMU, scan: SCAN }
     publishes: { motion: MOTION, pose: DR_POSE }
   - name: walls

@@ -32,6 +32,12 @@ const core::ParamTable<DeadReckoningOptions>& dead_reckoning_params() {
           .min(0)
           .add("odometry_gap", &O::odometry_gap, "s", "Longer gaps between odometry readings are flagged")
           .min(0.01)
+          .add("glitch_speed_factor", &O::glitch_speed_factor, "",
+               "An odometry reading that moved more than this times the robot's max_speed (or its own reported "
+               "speed, if higher) since the last, plus 5 cm, is an encoder glitch: its jump is taken out (0: off). Needs "
+               "the base's real top speed (a robot profile): off by default, because logs of other bases burst "
+               "readings after logging gaps, and their real steps look like jumps")
+          .range(0, 100)
           .add("initial_pose", &O::initial_pose, "m, m, rad", "Start of the published pose")
           .size(3)
           .add("calibration_file", &O::calibration_file, "",

@@ -24,6 +24,7 @@ struct DeadReckoningOptions {
   double imu_timeout = 0.3;         // s
   double max_wait = 0.5;            // s
   double odometry_gap = 0.3;        // s
+  double glitch_speed_factor = 0;   // see encoder_glitch_filter.hpp; 0: off
   std::vector<double> initial_pose{0, 0, 0};  // m, m, rad
   std::string calibration_file;     // empty: none
 };

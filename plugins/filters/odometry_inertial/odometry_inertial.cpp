@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "dead_reckoning_parameters.hpp"
+#include "encoder_glitch_filter.hpp"
 #include "heading_fusion.hpp"
 #include "inertial_integrator.hpp"
 #include "motion_model.hpp"
@@ -53,6 +54,7 @@ class OdometryInertial : public Node {
     imu_timeout_us_ = static_cast<int64_t>(o.imu_timeout * 1e6);
     max_wait_us_ = static_cast<int64_t>(o.max_wait * 1e6);
     odometry_gap_s_ = o.odometry_gap;
+    glitches_ = EncoderGlitchFilter({ctx.robot().base.max_speed, o.glitch_speed_factor});
     pose_ = {o.initial_pose[0], o.initial_pose[1], o.initial_pose[2]};
     imu_wired_ = ctx.subscribes("imu");
     integrator_ = InertialIntegrator({o.lowpass_a, o.delay_samples});
@@ -92,6 +94,7 @@ class OdometryInertial : public Node {
     m.count("extrapolated", extrapolated_);
     m.count("imu_outage_scans", imu_outage_scans_);
     m.count("odometry_gap_scans", gap_scans_);
+    if (glitches_.jumps() > 0) m.set("encoder_glitch_removed_m", glitches_.removed_m());
     if (scans_ > 0) m.set("mean_odometry_weight", weight_sum_ / double(scans_));
     if (imu_wired_ && !imu_seen()) m.count("imu_never_seen", 1);
     if (calibration_out_) {
@@ -102,7 +105,12 @@ class OdometryInertial : public Node {
  private:
   void on_odometry(const msgs::odometry_t& m) {
     const int64_t previous = odometry_.empty() ? 0 : odometry_.newest_utime();
-    if (!odometry_.add(m.utime, {m.x, m.y, m.theta})) {
+    bool jumped = false;
+    const geometry::Pose2 reading = glitches_.correct(m.utime, {m.x, m.y, m.theta}, m.v, jumped);
+    if (jumped)
+      ctx_.metrics().fault("encoder_glitch", "odometry reading jumped further than the base can move; the jump is "
+                                             "taken out of it and of every later reading");
+    if (!odometry_.add(m.utime, reading)) {
       ctx_.metrics().dropped("odometry_out_of_order", "odometry", "odometry reading not newer than the last; dropped");
       return;
     }
@@ -362,6 +370,7 @@ class OdometryInertial : public Node {
   int64_t scans_ = 0, extrapolated_ = 0, imu_outage_scans_ = 0, gap_scans_ = 0;
   double weight_sum_ = 0;
   double odometry_interval_s_ = 0;  // running average of the intervals between readings
+  EncoderGlitchFilter glitches_{{}};
   std::unique_ptr<io::AtomicOutput> calibration_out_;
   std::ofstream calibration_;
 };
