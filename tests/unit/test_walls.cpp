@@ -41,7 +41,8 @@ struct Drive {
   int scans = 0;
 };
 
-Drive drive(const world::World& world, int scans, double speed = 0.5, double yaw_rate = 0.0) {
+// `nan_every` > 0: every that many beams reads NaN (a laser's dropouts).
+Drive drive(const world::World& world, int scans, double speed = 0.5, double yaw_rate = 0.0, int nan_every = 0) {
   sim::Simulation s(world, core::RobotModel(), {}, 3);
   features::WallExtractor extractor;
   geometry::Pose2 last = s.pose();
@@ -55,6 +56,8 @@ Drive drive(const world::World& world, int scans, double speed = 0.5, double yaw
     core::msgs::laser_scan_t scan = s.ideal_scan();
     for (auto& r : scan.ranges)
       if (r < scan.range_max) r += static_cast<float>(noise.normal(0, 0.01));
+    if (nan_every > 0)
+      for (std::size_t i = 0; i < scan.ranges.size(); i += static_cast<std::size_t>(nan_every)) scan.ranges[i] = NAN;
     const auto& a = s.base().attitude;
     d.points = features::ScanPoints::from_scan(scan, a.pitch, a.roll);
     const geometry::Pose2 pose = s.pose();
@@ -274,4 +277,20 @@ TEST(WallExtractor, EmptyAndInvalidScansGiveNoWalls) {
   scan.ranges.clear();
   scan.nranges = 0;
   EXPECT_TRUE(extractor.extract(features::ScanPoints::from_scan(scan, 0, 0), {}, {0.35, 0}, nullptr).empty());
+}
+
+TEST(WallExtractor, BeamsThatReadNothingDoNotCutAFarWall) {
+  world::World w = empty_world();
+  // A facade 18 m to the left, seen out to 35 m: there two beams span more
+  // than the largest gap inside a wall, so a NaN beam would cut it.
+  w.buildings = {box("far", -5, 18, 30, 18.5)};
+  const auto length = [&](int nan_every) {
+    const Drive d = drive(w, 6, 0.3, 0.0, nan_every);
+    double longest = 0;
+    for (const auto& wall : d.walls) longest = std::max(longest, std::hypot(wall.x1 - wall.x0, wall.y1 - wall.y0));
+    return longest;
+  };
+  const double clean = length(0);
+  ASSERT_GT(clean, 15.0);
+  EXPECT_GT(length(4), 0.9 * clean);  // a quarter of the beams NaN
 }

@@ -17,6 +17,19 @@ std::vector<int> near_line(const ScanPoints& scan, const std::vector<int>& candi
   return in;
 }
 
+// Beams between two inliers that all returned nothing usable (NaN, dropped),
+// and few: a hole in the data, not in the wall. (A return off the line, or
+// none at all, between them is a gap.)
+constexpr int kMaxInvalidBridged = 3;
+bool only_invalid_between(const ScanPoints& scan, int a, int b) {
+  if (b - a - 1 > kMaxInvalidBridged) return false;
+  for (int k = a + 1; k < b; ++k) {
+    const ScanPoint& p = scan.beams[static_cast<std::size_t>(k)];
+    if (p.valid || p.no_return) return false;
+  }
+  return true;
+}
+
 // The longest run of inliers without a gap.
 std::vector<int> longest_piece(const ScanPoints& scan, const std::vector<int>& inliers, const Line& line,
                                double max_gap) {
@@ -37,8 +50,9 @@ std::vector<int> longest_piece(const ScanPoints& scan, const std::vector<int>& i
     if (!current.empty()) {
       const int prev = current.back(), idx = inliers[k];
       const double step = std::abs(along(idx) - along(prev));
-      // Adjacent beams are never a gap: the laser's resolution is not a hole.
-      if (idx - prev >= 2 && step > max_gap) close_piece();
+      // Adjacent beams are never a gap: the laser's resolution is not a hole;
+      // nor are a few beams between them that read nothing.
+      if (idx - prev >= 2 && step > max_gap && !only_invalid_between(scan, prev, idx)) close_piece();
     }
     current.push_back(inliers[k]);
   }
