@@ -218,7 +218,7 @@ std::string describe_end(int status) {
 uint64_t rawlog_decoder_memory_budget() {
   const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
   const uint64_t half = pages > 0 && page > 0 ? static_cast<uint64_t>(pages) * static_cast<uint64_t>(page) / 2 : 4 * kGiB;
-  return std::min(half, kGiB);
+  return std::min(half, kGiB / 4);
 }
 
 struct RawlogReader::Impl {

@@ -77,7 +77,8 @@ class RawlogReader {
 
 // The most memory (bytes) the decoding of a rawlog may take, beyond what the
 // process had when the reader started: half the machine's memory, at most
-// 1 GiB (a record of a 3-D lidar or a camera pair takes a few MB).
+// 256 MiB (a record of a 3-D lidar or a camera pair takes a few MB; a budget
+// of 1 GiB made a corrupted length cost seconds to refuse).
 uint64_t rawlog_decoder_memory_budget();
 
 class RawlogWriter {
