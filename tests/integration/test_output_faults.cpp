@@ -37,7 +37,9 @@ TEST(OutputFaults, AFullDiskFailsTheRunWithoutLeavingATruncatedFile) {
   // metrics.json parses and carries the error.
   for (const auto& f : list_files(dir.path())) {
     EXPECT_NE(f[0], '.') << "temporary left: " << f;
-    if (fs::path(f).extension() == ".tum") EXPECT_EQ(read_file(dir / f).back(), '\n') << f;
+    if (fs::path(f).extension() == ".tum") {
+      EXPECT_EQ(read_file(dir / f).back(), '\n') << f;
+    }
   }
   const auto metrics = nlohmann::json::parse(read_file(dir / "metrics.json"));
   EXPECT_NE(metrics.value("error", "").find("cannot write"), std::string::npos);
