@@ -102,6 +102,11 @@ TEST(FilterEquivalence, CompressedEqualsEkfOnTwoThousandRecordedScans) {
   EXPECT_GT(ekf.stats().wall_updates, 2000);
   EXPECT_GE(deepest, 3);
   EXPECT_GT(cekf_backend.moved_up(), 50);
+  // The right-angle measurements reach down the chain to the axis wall.
+  EXPECT_GT(cekf.stats().right_angle_updates, 10);
+  EXPECT_GT(cekf.stats().right_angle_headings, 10);
+  EXPECT_EQ(cekf.stats().right_angle_updates, ekf.stats().right_angle_updates);
+  EXPECT_EQ(cekf.stats().right_angle_headings, ekf.stats().right_angle_headings);
   EXPECT_LT(worst_pose, 1e-9);
 
   cekf.global_update();

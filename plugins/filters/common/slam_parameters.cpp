@@ -56,6 +56,17 @@ const core::ParamTable<WallSlamOptions>& wall_slam_params() {
           .min(0)
           .add("lost_sigma", &O::lost_sigma, "m", "Position sigma beyond which the pose is reported lost")
           .min(0)
+          .add("right_angle_tolerance_deg", &O::right_angle_tolerance_deg, "deg",
+               "A new wall this close to parallel or perpendicular to the map's first long wall is measured as "
+               "exactly that, once (0: off)")
+          .range(0, 45)
+          .add("right_angle_sigma_deg", &O::right_angle_sigma_deg, "deg", "Sigma of that right-angle measurement")
+          .min(0.01)
+          .add("right_angle_min_length", &O::right_angle_min_length, "m",
+               "Walls shorter than this are neither the axis nor squared to it")
+          .min(0)
+          .add("right_angle_observations", &O::right_angle_observations, "",
+               "Walls seen but not in the map measure the heading against the axis wall too, once per tracked line")
           .add("landmark_gate_chi2", &O::landmark_gate_chi2, "", "Landmarks without an id: Mahalanobis gate (2 dof)")
           .min(0.1)
           .add("landmark_range_floor", &O::landmark_range_floor, "m", "Smallest landmark range sigma")

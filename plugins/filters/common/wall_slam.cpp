@@ -105,8 +105,14 @@ void WallSlam::observe_walls(const msgs::wall_observations_t& scan) {
     if (decisions[i].map_wall >= 0) update_wall(walls_[static_cast<std::size_t>(decisions[i].map_wall)], obs[i]);
   std::vector<int> created(obs.size(), -1);
   for (std::size_t i = 0; i < obs.size(); ++i) {
-    if (decisions[i].map_wall == WallDecision::kNew) created[i] = add_wall(obs[i], obs, decisions, created);
-    else if (decisions[i].map_wall == WallDecision::kSkip) ++stats_.skipped;
+    if (decisions[i].map_wall == WallDecision::kNew) {
+      created[i] = add_wall(obs[i], obs, decisions, created);
+      if (created[i] >= 0 && options_.right_angle_tolerance_deg > 0) square_up(walls_[static_cast<std::size_t>(created[i])]);
+    }
+    else if (decisions[i].map_wall == WallDecision::kSkip) {
+      ++stats_.skipped;
+      if (options_.right_angle_tolerance_deg > 0 && options_.right_angle_observations) square_observation(obs[i]);
+    }
   }
 }
 

@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "filter_backend.hpp"
@@ -57,6 +58,18 @@ struct WallSlamOptions {
   double relocalise_min_angle_deg = 30.0;
   double prior_range = 45.0;         // m: walls sent in the prior
   double lost_sigma = 5.0;           // m: position sigma beyond which the pose is "lost"
+  // Buildings are mostly rectangular: a new wall within this angle of
+  // parallel or perpendicular to the map's first long wall is measured as
+  // such once, with `right_angle_sigma_deg` (0: off). The axis wall is the
+  // longest of the first three long walls square to each other. The correction goes
+  // to the heading the wall was placed from, which a turn away from every
+  // known wall would otherwise keep.
+  double right_angle_tolerance_deg = 5.0;
+  double right_angle_sigma_deg = 0.5;
+  double right_angle_min_length = 3.0;  // m: walls shorter than this are neither axis nor squared
+  // Walls seen but not (yet) in the map measure the heading against the
+  // axes the same way, once per tracked line.
+  bool right_angle_observations = true;
   double landmark_gate_chi2 = 13.8;
   double landmark_range_floor = 0.01;   // m
   double landmark_bearing_floor_deg = 0.11;
@@ -98,6 +111,7 @@ struct WallSlamStats {
   // Normalised innovation squared of the accepted wall updates (2 dof; its
   // mean is 2 when the filter's covariances are right).
   double wall_nis_sum = 0;
+  int64_t right_angle_updates = 0, right_angle_rejections = 0, right_angle_headings = 0;
 };
 
 class WallSlam {
@@ -170,6 +184,12 @@ class WallSlam {
   int add_wall(const Observation& o, const std::vector<Observation>& all, const std::vector<WallDecision>& decisions,
                const std::vector<int>& created);
   void rebin(const MapWall& w);
+  // The right-angle measurement of a new wall against the axis wall.
+  void square_up(const MapWall& w);
+  void choose_axis();
+  void square_observation(const Observation& o);
+  double wall_length(const MapWall& w) const;
+  double off_square(const MapWall& a, const MapWall& b) const;
   void remember_landmark(int point);
 
   std::unique_ptr<FilterBackend> backend_;
@@ -181,6 +201,8 @@ class WallSlam {
   std::vector<int> landmark_points_;
   std::vector<Vec2> landmark_seen_at_;  // where each was last observed (chooses candidates)
   WallGrid grid_;
+  int axis_wall_ = -1;  // the first long wall: the building's axes
+  std::unordered_set<int> squared_tracks_;  // tracked lines that measured the heading
   WallSlamStats stats_;
   double pitch_ = 0, roll_ = 0;
   DecisionLog* record_ = nullptr;

@@ -1,0 +1,122 @@
+// The right-angle prior of the wall SLAM: walls square to the building's
+// axes are measured as square, which gives back the heading a turn away
+// from every mapped wall would lose.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ekf_backend.hpp"
+#include "wall_scenes.hpp"
+#include "wall_slam.hpp"
+#include "wallslam/geometry/angles.hpp"
+
+using namespace wallslam;
+using namespace wallslam::filters;
+using wall_scenes::observe;
+using wall_scenes::scan;
+using wall_scenes::stay;
+using Vec = Eigen::Vector2d;
+namespace msgs = core::msgs;
+
+namespace {
+
+const Eigen::Vector3d kOrigin(0, 0, 0);
+
+// Three walls square to each other around the origin: one ahead (across
+// x), two along x to the left and right.
+WallSlam square_room(WallSlamOptions o = {}) {
+  WallSlam slam(std::make_unique<EkfBackend>(), o);
+  slam.start(kOrigin, 1e-6 * Eigen::Matrix3d::Identity());
+  slam.observe_walls(scan(1000000, {observe(kOrigin, {8, -4}, {8, 4}, -1, true),
+                                    observe(kOrigin, {-3, 6}, {5, 6}, -1, true),
+                                    observe(kOrigin, {-3, -6}, {5, -6}, -1, true)}));
+  EXPECT_EQ(slam.walls().size(), 3u);
+  return slam;
+}
+
+// A quarter turn on the spot that the odometry reports 3 degrees too far.
+const Eigen::Vector3d kTurned(0, 0, geometry::kPi / 2);
+msgs::motion_t quarter_turn_overestimated(int64_t utime) {
+  msgs::motion_t m = stay(utime, 0.01, 0.05);
+  m.dtheta = geometry::kPi / 2 + geometry::deg2rad(3);
+  return m;
+}
+
+double heading_error_deg(const WallSlam& slam, const Eigen::Vector3d& truth) {
+  return std::abs(geometry::rad2deg(geometry::angle_diff(slam.backend().pose().z(), truth.z())));
+}
+
+// The wall behind the start, seen after the turn: square to the room's
+// walls and far from each of them.
+msgs::wall_observation_t wall_behind(int map_id, bool is_new) {
+  return observe(kTurned, {-7, -4}, {-7, 4}, map_id, is_new);
+}
+
+}  // namespace
+
+TEST(RightAngles, TheAxisWaitsForThreeSquareWallsSoThatADiagonalCannotSetIt) {
+  WallSlam slam(std::make_unique<EkfBackend>(), WallSlamOptions{});
+  slam.start(kOrigin, 1e-6 * Eigen::Matrix3d::Identity());
+  // A diagonal wall first, and one wall across x.
+  slam.observe_walls(scan(1000000, {observe(kOrigin, {2, -8}, {8, -2}, -1, true),
+                                    observe(kOrigin, {8, -1}, {8, 6}, -1, true)}));
+  slam.observe_walls(scan(1200000, {observe(kOrigin, {-3, 6}, {5, 6}, -1, true)}));
+  EXPECT_EQ(slam.stats().right_angle_updates, 0) << "two square walls are no axes yet";
+  slam.observe_walls(scan(1400000, {observe(kOrigin, {-4, -7}, {-1, -7}, -1, true)}));
+  EXPECT_EQ(slam.walls().size(), 4u);
+  // The three square walls found: the axis is one, the two others are
+  // squared to it, the diagonal is left alone.
+  EXPECT_EQ(slam.stats().right_angle_updates, 2);
+}
+
+TEST(RightAngles, ANewWallSquaredToTheAxisTurnsBackTheHeadingItWasPlacedFrom) {
+  WallSlam slam = square_room();
+  slam.predict(quarter_turn_overestimated(1200000));
+  slam.observe_walls(scan(1200000, {wall_behind(-1, true)}));
+  ASSERT_EQ(slam.walls().size(), 4u);
+  EXPECT_EQ(slam.stats().right_angle_updates, 3);
+  EXPECT_LT(heading_error_deg(slam, kTurned), 0.5);
+
+  // Without the prior the new wall is placed from the wrong heading and
+  // nothing takes the error out.
+  WallSlamOptions off;
+  off.right_angle_tolerance_deg = 0;
+  WallSlam plain = square_room(off);
+  plain.predict(quarter_turn_overestimated(1200000));
+  plain.observe_walls(scan(1200000, {wall_behind(-1, true)}));
+  EXPECT_EQ(plain.stats().right_angle_updates, 0);
+  EXPECT_GT(heading_error_deg(plain, kTurned), 2.9);
+}
+
+TEST(RightAngles, AWallSeenButNotMappedMeasuresTheHeadingOncePerTrack) {
+  WallSlam slam = square_room();
+  msgs::wall_observation_t seen = wall_behind(-1, false);
+  seen.track_id = 7;
+  slam.predict(quarter_turn_overestimated(1200000));
+  slam.observe_walls(scan(1200000, {seen}));
+  EXPECT_EQ(slam.walls().size(), 3u) << "not a new wall: only a heading measurement";
+  EXPECT_EQ(slam.stats().right_angle_headings, 1);
+  EXPECT_LT(heading_error_deg(slam, kTurned), 0.5);
+
+  // The same track again, after another turn that comes out 3 degrees too
+  // far: its one measurement is spent (its errors would not be independent).
+  slam.predict(stay(1400000, 0.01, 0.05));
+  msgs::motion_t nudge = stay(1600000, 0.01, 0.05);
+  nudge.dtheta = geometry::deg2rad(3);
+  slam.predict(nudge);
+  slam.observe_walls(scan(1600000, {seen}));
+  EXPECT_EQ(slam.stats().right_angle_headings, 1);
+  EXPECT_GT(heading_error_deg(slam, kTurned), 2.5);
+}
+
+TEST(RightAngles, AWallFarFromSquareIsNotMeasured) {
+  WallSlam slam = square_room();
+  slam.predict(stay(1200000, 0.01, 0.05));
+  // 20 degrees off the axes, beyond the 5 degree tolerance.
+  const double a = geometry::deg2rad(20);
+  slam.observe_walls(scan(1200000, {observe(kOrigin, {-6, -2}, {-6 + 6 * std::sin(a), -2 + 6 * std::cos(a)}, -1, true)}));
+  EXPECT_EQ(slam.walls().size(), 4u);
+  EXPECT_EQ(slam.stats().right_angle_updates, 2);  // the room's own two, no more
+  EXPECT_EQ(slam.stats().right_angle_rejections, 0);
+}
