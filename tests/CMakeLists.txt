@@ -17,7 +17,7 @@ target_compile_definitions(wallslam_test_support PUBLIC ${TEST_DEFINITIONS})
 file(GLOB UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(wallslam_unit_tests ${UNIT_TESTS})
 target_link_libraries(wallslam_unit_tests PRIVATE wallslam_test_support wallslam::mrpt wallslam::sim
-  wallslam::dead_reckoning wallslam::walls wallslam::endpoints wallslam::ekf wallslam::cekf wallslam::explore
+  wallslam::dead_reckoning wallslam::scan_matching wallslam::walls wallslam::endpoints wallslam::ekf wallslam::cekf wallslam::explore
   wallslam_decision_machine wallslam_explore_graph wallslam::carmen
   GTest::gtest_main GTest::gmock yaml-cpp wallslam_mutator)
 add_dependencies(wallslam_unit_tests wallslam)

@@ -17,7 +17,14 @@ nodes:
     # cent, the default; coarse: raw wheel odometry such as MRPT's SENA log).
     params: $include{odometry/${ODOMETRY|fine}.yaml}
     subscribes: { odometry: ODOM, imu: IMU, scan: SCAN }
-    publishes: { motion: MOTION, pose: DR_POSE }
+    publishes: { motion: DR_MOTION, pose: DR_POSE }
+  - name: matcher
+    plugin: scan_matcher
+    # Each scan matched on the one before, the dead-reckoned motion its
+    # prior (real-log harness, five CARMEN logs x seeds 6-10: runs over 1 m
+    # 9 -> 4, worst 3.0 -> 1.9 m; off: --set matcher.enabled=false).
+    subscribes: { scan: SCAN, motion: DR_MOTION }
+    publishes: { motion: MOTION }
   - name: walls
     plugin: hough_walls
     subscribes: { scan: SCAN, motion: MOTION, prior: PRIOR }

@@ -191,6 +191,40 @@ TEST(RealLogs, AWallSlamThatOnlyDeadReckonsFailsAndSaysWhy) {
   EXPECT_GT(f["nodes"]["slam"]["counters"]["walls"].get<int>(), 2);
 }
 
+// ATE (se2 alignment) of a trajectory file against a reference.
+double ate(const fs::path& est, const fs::path& gt) {
+  const auto r = run_cli({"eval", "--est", est.string(), "--gt", gt.string(), "--align", "se2"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return nlohmann::json::parse(r.out)["ate_rmse_m"].get<double>();
+}
+
+TEST(RealLogs, InACorridorBuildingTheScanMatchAndTheRightAnglesKeepTheHeading) {
+  // ACES with the standard odometry noise: a building of corridors at right
+  // angles, whose every turn costs the odometry heading.
+  if (!fs::exists(carmen_log("aces"))) GTEST_SKIP() << "no shared datasets folder next to the project";
+  TempDir dir("aces_heading");
+  const auto run = [&](const std::string& out, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"run", (share_dir() / "pipelines/slam_carmen.yaml").string(), "--var",
+                                     "LOG=" + carmen_log("aces").string(), "--var", "NOISE=standard", "--var",
+                                     "NOISE_SEED=2", "--out", (dir / out).string(), "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  };
+  run("default", {});
+  run("without", {"--set", "matcher.enabled=false", "--set", "slam.right_angle_tolerance_deg=0"});
+  const double dead_reckoning = ate(dir / "default/odometry.tum", dir / "default/ground_truth.tum");
+  const double with = ate(dir / "default/slam.tum", dir / "default/ground_truth.tum");
+  const double without = ate(dir / "without/slam.tum", dir / "without/ground_truth.tum");
+  EXPECT_LT(with, 0.5 * dead_reckoning);
+  EXPECT_LT(with, 0.5 * without);
+  const auto m = read_json(dir / "default/metrics.json");
+  EXPECT_GT(m["nodes"]["matcher"]["counters"]["matched"].get<int>(), 300);  // of 440 scans
+  EXPECT_GT(m["nodes"]["slam"]["counters"]["right_angle_updates"].get<int>(), 5);
+  EXPECT_GT(m["nodes"]["slam"]["counters"]["right_angle_headings"].get<int>(), 20);
+  EXPECT_EQ(read_json(dir / "without/metrics.json")["nodes"]["matcher"]["counters"]["matched"].get<int>(), 0);
+}
+
 TEST(RealLogs, ARunThatDropsMostOfItsInputFailsAndSaysWhy) {
   // Every observation at one timestamp, as MRPT's carmen2rawlog writes them.
   TempDir dir("dropped_input");

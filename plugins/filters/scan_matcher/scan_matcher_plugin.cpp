@@ -1,0 +1,150 @@
+// scan_matcher: the dead-reckoned motion between two scans refined by
+// matching the scans (point-to-line ICP with the motion as its prior); see
+// README.md.
+
+#include <Eigen/LU>
+#include <deque>
+#include <optional>
+
+#include "point_to_line_icp.hpp"
+#include "scan_points.hpp"
+#include "wallslam/geometry/tilt.hpp"
+#include "wallslam/registry.hpp"
+
+namespace wallslam::filters {
+
+using namespace core;
+
+class ScanMatcher : public Node {
+ public:
+  static PluginSpec spec() {
+    PluginSpec s("scan_matcher", PluginKind::Filter,
+                 "Refines the dead-reckoned motion between scans by point-to-line ICP of each scan on the one "
+                 "before, with the motion as its prior");
+    s.param("enabled", true, "", "false: the dead-reckoned motion is passed on unchanged (to compare)");
+    s.param("max_range", 30.0, "m", "Points further away are not matched (their bearing error grows with range)")
+        .min(0.5);
+    s.param("max_distance", 0.5, "m", "Correspondence distance of the first iterations").min(0.01);
+    s.param("min_distance", 0.15, "m", "Correspondence distance the match shrinks to").min(0.005);
+    s.param("max_iterations", 30, "", "Gauss-Newton iterations at most").range(1, 1000);
+    s.param("point_sigma", 0.03, "m", "A point's distance from its line (noise)").min(1e-4);
+    s.param("effective_points", 5.0, "",
+            "The scans count as at most this many independent points (neighbouring residuals are correlated)")
+        .min(1);
+    s.param("normal_radius", 0.25, "m", "Neighbours that fix the line through a point of the previous scan").min(0.01);
+    s.param("max_line_residual", 0.03, "m", "How straight those neighbours must be").min(1e-4);
+    s.param("min_matches", 40, "", "Fewer matched points: the motion stays dead reckoning").range(3, 1000000);
+    s.param("min_match_fraction", 0.3, "", "Matched share of the points, or dead reckoning").range(0, 1);
+    s.param("gate_chi2", 16.3, "",
+            "A match further than this (chi-square, 3 dof; 16.3 = 99.9 %) from the dead-reckoned motion is "
+            "refused")
+        .min(0);
+    s.subscribes_port<msgs::laser_scan_t>("scan", "Laser scans");
+    s.subscribes_port<msgs::motion_t>("motion", "Dead-reckoned motion between scans");
+    s.publishes_port<msgs::motion_t>("motion", "The motion, refined where the scans agree on it");
+    return s;
+  }
+
+  explicit ScanMatcher(NodeContext& ctx) : ctx_(ctx), pub_(ctx.publisher<msgs::motion_t>("motion")) {
+    const Params& p = ctx.params();
+    icp_.max_distance = p.get_double("max_distance");
+    icp_.min_distance = std::min(icp_.max_distance, p.get_double("min_distance"));
+    icp_.max_iterations = static_cast<int>(p.get_int("max_iterations"));
+    icp_.point_sigma = p.get_double("point_sigma");
+    icp_.effective_points = p.get_double("effective_points");
+    icp_.normal_radius = p.get_double("normal_radius");
+    icp_.max_line_residual = p.get_double("max_line_residual");
+    icp_.min_matches = static_cast<int>(p.get_int("min_matches"));
+    icp_.min_match_fraction = p.get_double("min_match_fraction");
+    enabled_ = p.get_bool("enabled");
+    max_range_ = p.get_double("max_range");
+    gate_chi2_ = p.get_double("gate_chi2");
+    ctx.subscribe<msgs::laser_scan_t>("scan", [this](const msgs::laser_scan_t& s) { scans_.push_back(s); });
+    ctx.subscribe<msgs::motion_t>("motion", [this](const msgs::motion_t& m) { on_motion(m); });
+  }
+
+  void finish() override {
+    auto& m = ctx_.metrics();
+    m.count("motions", motions_);
+    m.count("matched", matched_);
+    m.count("refused_by_gate", refused_gate_);
+    m.count("too_few_matches", too_few_);
+    m.count("without_scan", without_scan_);
+    if (matched_ > 0) {
+      m.set("mean_match_fraction", fraction_sum_ / static_cast<double>(matched_));
+      m.set("mean_residual_m", residual_sum_ / static_cast<double>(matched_));
+    }
+  }
+
+ private:
+  void on_motion(const msgs::motion_t& m) {
+    ++motions_;
+    // The scan of this motion; older scans without a motion are dropped.
+    while (!scans_.empty() && scans_.front().utime < m.utime) scans_.pop_front();
+    if (scans_.empty() || scans_.front().utime != m.utime) {
+      ++without_scan_;
+      pub_.publish(m);
+      return;
+    }
+    std::vector<Eigen::Vector2d> points = robot_frame_points(scans_.front(), m);
+    scans_.pop_front();
+    msgs::motion_t out = m;
+    if (enabled_ && !(m.flags & msgs::motion_t::FLAG_FIRST) && reference_) refine(out, points);
+    reference_ = LineScan::from_points(std::move(points), icp_);
+    pub_.publish(out);
+  }
+
+  void refine(msgs::motion_t& m, const std::vector<Eigen::Vector2d>& points) {
+    Eigen::Matrix3d q;
+    for (int i = 0; i < 9; ++i) q(i / 3, i % 3) = m.cov[i];
+    // A motion without uncertainty cannot be refined (and a singular prior
+    // would not invert).
+    if (!(q.determinant() > 0)) return;
+    const IcpResult r = match_scans(*reference_, points, Eigen::Vector3d(m.dx, m.dy, m.dtheta), q, icp_);
+    if (!r.ok) {
+      ++too_few_;
+      return;
+    }
+    if (r.prior_mahalanobis2 > gate_chi2_) {
+      ++refused_gate_;
+      return;
+    }
+    ++matched_;
+    fraction_sum_ += r.match_fraction;
+    residual_sum_ += r.rms_residual;
+    m.dx = r.motion.x();
+    m.dy = r.motion.y();
+    m.dtheta = r.motion.z();
+    for (int i = 0; i < 9; ++i) m.cov[i] = r.cov(i / 3, i % 3);
+  }
+
+  // The scan's returns on the robot's level plane (pitch and roll of the
+  // motion's time), without ground hits and far points.
+  std::vector<Eigen::Vector2d> robot_frame_points(const msgs::laser_scan_t& scan, const msgs::motion_t& m) const {
+    std::vector<Eigen::Vector2d> out;
+    if (scan.nranges == 0 || !(scan.angle_increment > 0) || !std::isfinite(scan.angle_min)) return out;
+    const features::ScanPoints s = features::ScanPoints::from_scan(scan, m.pitch, m.roll);
+    const Eigen::Vector2d offset = geometry::mount_horizontal_offset(
+        {scan.sensor_pose[0], scan.sensor_pose[1], scan.sensor_pose[2]}, m.pitch, m.roll);
+    const double ground = -(s.laser_height - kGroundMargin);
+    for (const features::ScanPoint& p : s.beams)
+      if (p.valid && p.range <= max_range_ && !(s.laser_height > kGroundMargin && p.height < ground))
+        out.push_back(offset + p.h);
+    return out;
+  }
+
+  static constexpr double kGroundMargin = 0.1;  // m: returns this close to the ground are ground
+  NodeContext& ctx_;
+  Publisher<msgs::motion_t> pub_;
+  IcpOptions icp_;
+  bool enabled_ = true;
+  double max_range_ = 30, gate_chi2_ = 16.3;
+  std::deque<msgs::laser_scan_t> scans_;
+  std::optional<LineScan> reference_;
+  int64_t motions_ = 0, matched_ = 0, refused_gate_ = 0, too_few_ = 0, without_scan_ = 0;
+  double fraction_sum_ = 0, residual_sum_ = 0;
+};
+
+}  // namespace wallslam::filters
+
+WALLSLAM_PLUGIN(wallslam::filters::ScanMatcher)
