@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <regex>
 
 #include "test_support.hpp"
@@ -76,4 +77,25 @@ TEST(Simulate, BadWorldFileIsOneLine) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("w.yaml:3:8: start: the robot starts inside (or against) building 'home'"), std::string::npos)
       << r.err;
+}
+
+TEST(Simulate, TheRawlogPipelinesScanMatchWaitsForATurnWithoutGyro) {
+  // A simulated rawlog has an IMU: the scan matcher leaves the fused turns
+  // alone; with the dead reckoning told to use odometry only it matches.
+  TempDir dir("simulate_scan_matcher");
+  ASSERT_EQ(simulate(dir, "yard", 1, {"--duration", "30"}).exit_code, 0);
+  const auto run = [&](const std::string& out, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"run", (share_dir() / "pipelines/slam_rawlog.yaml").string(), "--var",
+                                     "RAWLOG=" + (dir / "yard.rawlog").string(), "--out", (dir / out).string(), "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(read_file(dir / out / "metrics.json"))["nodes"]["matcher"]["counters"];
+  };
+  const auto fused = run("fused", {});
+  EXPECT_EQ(fused["matched"].get<int>(), 0);
+  EXPECT_EQ(fused["inertial_heading"].get<int>(), fused["motions"].get<int>() - 1);  // all but the first
+  const auto odometry = run("odometry", {"--set", "dead_reckoning.mode=odometry_only"});
+  EXPECT_EQ(odometry["inertial_heading"].get<int>(), 0);
+  EXPECT_GT(odometry["matched"].get<int>(), 100);  // of 151 scans
 }

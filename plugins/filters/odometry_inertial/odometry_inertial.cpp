@@ -268,6 +268,7 @@ class OdometryInertial : public Node {
       out.flags |= msgs::motion_t::FLAG_IMU_OUTAGE;
       ++imu_outage_scans_;
     }
+    if (!dtheta_i || mode_ == HeadingSource::OdometryOnly) out.flags |= msgs::motion_t::FLAG_ODOMETRY_HEADING;
     if (extrapolated || forced) {
       out.flags |= msgs::motion_t::FLAG_EXTRAPOLATED;
       ++extrapolated_;

@@ -80,27 +80,31 @@ LineScan LineScan::from_points(std::vector<Eigen::Vector2d> points, const IcpOpt
   LineScan s;
   s.points = std::move(points);
   s.normals.assign(s.points.size(), Vec2::Zero());
-  const PointGrid grid(s.points, options.normal_radius);
-  for (std::size_t i = 0; i < s.points.size(); ++i) {
+  const long n = static_cast<long>(s.points.size());
+  for (long i = 0; i < n; ++i) {
+    // The neighbours in beam order, as far as they continue the surface:
+    // `normal_radius`, widened with the range (beams part with distance).
+    const Vec2& p = s.points[static_cast<std::size_t>(i)];
+    const double reach = options.normal_radius + options.normal_radius_per_m * p.norm();
+    std::vector<Vec2> near = {p};
+    for (int side : {-1, 1})
+      for (long k = 1; k <= options.normal_neighbours; ++k) {
+        const long j = i + side * k;
+        if (j < 0 || j >= n || (s.points[static_cast<std::size_t>(j)] - near.back()).norm() > reach) break;
+        near.push_back(s.points[static_cast<std::size_t>(j)]);
+      }
+    if (near.size() < 4) continue;
     Vec2 mean = Vec2::Zero();
-    int n = 0;
-    grid.near(s.points[i], options.normal_radius, [&](std::size_t j) {
-      mean += s.points[j];
-      ++n;
-    });
-    if (n < 4) continue;
-    mean /= n;
+    for (const Vec2& q : near) mean += q;
+    mean /= static_cast<double>(near.size());
     Eigen::Matrix2d c = Eigen::Matrix2d::Zero();
-    grid.near(s.points[i], options.normal_radius, [&](std::size_t j) {
-      const Vec2 d = s.points[j] - mean;
-      c += d * d.transpose();
-    });
-    c /= n;
+    for (const Vec2& q : near) c += (q - mean) * (q - mean).transpose();
+    c /= static_cast<double>(near.size());
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(c);
     // Straight enough, and long enough to be a line rather than a blob.
     if (std::sqrt(std::max(0.0, eig.eigenvalues()(0))) > options.max_line_residual) continue;
     if (eig.eigenvalues()(1) < 4 * eig.eigenvalues()(0) + 1e-6) continue;
-    s.normals[i] = eig.eigenvectors().col(0).normalized();
+    s.normals[static_cast<std::size_t>(i)] = eig.eigenvectors().col(0).normalized();
   }
   return s;
 }

@@ -19,14 +19,20 @@ struct IcpOptions {
   // Residuals of neighbouring points are not independent (one wall, one
   // bias): the scans count as at most this many independent points.
   double effective_points = 5;
-  double normal_radius = 0.25;     // m: neighbours that fix a reference point's line
+  // A reference point's line: its neighbours in beam order, up to
+  // `normal_neighbours` on each side, as long as each is within
+  // normal_radius + normal_radius_per_m * range of the one before.
+  int normal_neighbours = 3;
+  double normal_radius = 0.25;     // m
+  double normal_radius_per_m = 0.05;
   double max_line_residual = 0.03; // m: a reference point's neighbours this straight, or no line there
   int min_matches = 40;            // fewer matched points: no result
   double min_match_fraction = 0.3; // of the new scan's points
 };
 
-// A scan in the robot frame: its points, and where each lies on a line,
-// the unit normal there (zero where the neighbourhood is not straight).
+// A scan in the robot frame: its points in beam order, and where each lies
+// on a line, the unit normal there (zero where the neighbourhood is not
+// straight).
 struct LineScan {
   std::vector<Eigen::Vector2d> points;
   std::vector<Eigen::Vector2d> normals;

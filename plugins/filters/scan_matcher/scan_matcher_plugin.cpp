@@ -22,6 +22,9 @@ class ScanMatcher : public Node {
                  "Refines the dead-reckoned motion between scans by point-to-line ICP of each scan on the one "
                  "before, with the motion as its prior");
     s.param("enabled", true, "", "false: the dead-reckoned motion is passed on unchanged (to compare)");
+    s.param("only_odometry_heading", true, "",
+            "Refine only motions whose turn is the odometry's alone (no IMU, or an IMU outage): a gyro's "
+            "turn is better than a scan match's");
     s.param("max_range", 30.0, "m", "Points further away are not matched (their bearing error grows with range)")
         .min(0.5);
     s.param("max_distance", 0.5, "m", "Correspondence distance of the first iterations").min(0.01);
@@ -31,7 +34,9 @@ class ScanMatcher : public Node {
     s.param("effective_points", 5.0, "",
             "The scans count as at most this many independent points (neighbouring residuals are correlated)")
         .min(1);
-    s.param("normal_radius", 0.25, "m", "Neighbours that fix the line through a point of the previous scan").min(0.01);
+    s.param("normal_neighbours", 3, "", "Neighbours on each side (beam order) that fix a point's line").range(1, 50);
+    s.param("normal_radius", 0.25, "m", "How far apart consecutive points of one line may lie").min(0.01);
+    s.param("normal_radius_per_m", 0.05, "m/m", "...plus this much per metre of range").min(0);
     s.param("max_line_residual", 0.03, "m", "How straight those neighbours must be").min(1e-4);
     s.param("min_matches", 40, "", "Fewer matched points: the motion stays dead reckoning").range(3, 1000000);
     s.param("min_match_fraction", 0.3, "", "Matched share of the points, or dead reckoning").range(0, 1);
@@ -52,11 +57,14 @@ class ScanMatcher : public Node {
     icp_.max_iterations = static_cast<int>(p.get_int("max_iterations"));
     icp_.point_sigma = p.get_double("point_sigma");
     icp_.effective_points = p.get_double("effective_points");
+    icp_.normal_neighbours = static_cast<int>(p.get_int("normal_neighbours"));
     icp_.normal_radius = p.get_double("normal_radius");
+    icp_.normal_radius_per_m = p.get_double("normal_radius_per_m");
     icp_.max_line_residual = p.get_double("max_line_residual");
     icp_.min_matches = static_cast<int>(p.get_int("min_matches"));
     icp_.min_match_fraction = p.get_double("min_match_fraction");
     enabled_ = p.get_bool("enabled");
+    only_odometry_heading_ = p.get_bool("only_odometry_heading");
     max_range_ = p.get_double("max_range");
     gate_chi2_ = p.get_double("gate_chi2");
     ctx.subscribe<msgs::laser_scan_t>("scan", [this](const msgs::laser_scan_t& s) { scans_.push_back(s); });
@@ -70,6 +78,7 @@ class ScanMatcher : public Node {
     m.count("refused_by_gate", refused_gate_);
     m.count("too_few_matches", too_few_);
     m.count("without_scan", without_scan_);
+    m.count("inertial_heading", with_inertial_);
     if (matched_ > 0) {
       m.set("mean_match_fraction", fraction_sum_ / static_cast<double>(matched_));
       m.set("mean_residual_m", residual_sum_ / static_cast<double>(matched_));
@@ -89,7 +98,10 @@ class ScanMatcher : public Node {
     std::vector<Eigen::Vector2d> points = robot_frame_points(scans_.front(), m);
     scans_.pop_front();
     msgs::motion_t out = m;
-    if (enabled_ && !(m.flags & msgs::motion_t::FLAG_FIRST) && reference_) refine(out, points);
+    const bool first = m.flags & msgs::motion_t::FLAG_FIRST;
+    const bool wanted = !only_odometry_heading_ || (m.flags & msgs::motion_t::FLAG_ODOMETRY_HEADING);
+    if (!wanted && !first) ++with_inertial_;
+    if (enabled_ && wanted && !first && reference_) refine(out, points);
     reference_ = LineScan::from_points(std::move(points), icp_);
     pub_.publish(out);
   }
@@ -137,11 +149,11 @@ class ScanMatcher : public Node {
   NodeContext& ctx_;
   Publisher<msgs::motion_t> pub_;
   IcpOptions icp_;
-  bool enabled_ = true;
+  bool enabled_ = true, only_odometry_heading_ = true;
   double max_range_ = 30, gate_chi2_ = 16.3;
   std::deque<msgs::laser_scan_t> scans_;
   std::optional<LineScan> reference_;
-  int64_t motions_ = 0, matched_ = 0, refused_gate_ = 0, too_few_ = 0, without_scan_ = 0;
+  int64_t motions_ = 0, with_inertial_ = 0, matched_ = 0, refused_gate_ = 0, too_few_ = 0, without_scan_ = 0;
   double fraction_sum_ = 0, residual_sum_ = 0;
 };
 
