@@ -102,7 +102,7 @@ class ScanMatcher : public Node {
     const bool wanted = !only_odometry_heading_ || (m.flags & msgs::motion_t::FLAG_ODOMETRY_HEADING);
     if (!wanted && !first) ++with_inertial_;
     if (enabled_ && wanted && !first && reference_) refine(out, points);
-    reference_ = LineScan::from_points(std::move(points), icp_);
+    reference_ = std::move(points);
     pub_.publish(out);
   }
 
@@ -112,7 +112,9 @@ class ScanMatcher : public Node {
     // A motion without uncertainty cannot be refined (and a singular prior
     // would not invert).
     if (!(q.determinant() > 0)) return;
-    const IcpResult r = match_scans(*reference_, points, Eigen::Vector3d(m.dx, m.dy, m.dtheta), q, icp_);
+    // The previous scan's lines, found only now: a run with a gyro never needs them.
+    const LineScan reference = LineScan::from_points(*reference_, icp_);
+    const IcpResult r = match_scans(reference, points, Eigen::Vector3d(m.dx, m.dy, m.dtheta), q, icp_);
     if (!r.ok) {
       ++too_few_;
       return;
@@ -152,7 +154,7 @@ class ScanMatcher : public Node {
   bool enabled_ = true, only_odometry_heading_ = true;
   double max_range_ = 30, gate_chi2_ = 16.3;
   std::deque<msgs::laser_scan_t> scans_;
-  std::optional<LineScan> reference_;
+  std::optional<std::vector<Eigen::Vector2d>> reference_;  // the previous scan's points
   int64_t motions_ = 0, with_inertial_ = 0, matched_ = 0, refused_gate_ = 0, too_few_ = 0, without_scan_ = 0;
   double fraction_sum_ = 0, residual_sum_ = 0;
 };
