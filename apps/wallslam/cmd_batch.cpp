@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -38,13 +39,15 @@ struct BatchArgs {
   int jobs = 1;
   std::vector<std::string> sets, vars, eval_est;
   std::string align = "se2";
-  bool dry_run = false;
+  bool dry_run = false, quiet = false;
+  std::string shard;  // "K/N": the K-th of N disjoint slices of the runs
 };
 
 struct Job {
   std::string name, input;
   long long seed = -1;
   std::vector<std::string> argv;
+  std::string input_error;  // why the run cannot start (its row says so)
   fs::path dir;
   pid_t pid = 0;
   int exit_code = -1;
@@ -75,11 +78,11 @@ std::vector<long long> parse_seeds(const std::string& spec) {
 
 // What an input binds: a rawlog sets RAWLOG; a world file sets WORLD (and
 // ROUTE, if WORLD_route.yaml lies next to it).
-std::vector<std::string> bind_input(const std::string& input) {
+// Nullopt for an input that is not there.
+std::optional<std::vector<std::string>> bind_input(const std::string& input) {
   const fs::path p(input);
   std::error_code ec;
-  if (!fs::exists(p, ec))
-    throw core::InputError(core::SourceLocation("command line", 0, 0, input), "no such input file");
+  if (!fs::exists(p, ec)) return std::nullopt;
   const std::string ext = p.extension().string();
   const std::string abs = fs::absolute(p).string();
   if (ext == ".yaml" || ext == ".yml") {
@@ -88,7 +91,7 @@ std::vector<std::string> bind_input(const std::string& input) {
     if (fs::exists(route, ec)) vars.push_back("ROUTE=" + fs::absolute(route).string());
     return vars;
   }
-  return {"RAWLOG=" + abs};
+  return std::vector<std::string>{"RAWLOG=" + abs};
 }
 
 std::vector<Job> plan_jobs(const BatchArgs& a) {
@@ -110,8 +113,11 @@ std::vector<Job> plan_jobs(const BatchArgs& a) {
     j.name = name;
     j.dir = fs::path(a.out) / name;
     j.argv = {cli, "run", a.pipeline, "--out", j.dir.string(), "-q"};
-    if (!input.empty())
-      for (const auto& v : bind_input(input)) j.argv.insert(j.argv.end(), {"--var", v});
+    if (!input.empty()) {
+      const auto vars = bind_input(input);
+      if (!vars) j.input_error = "no such input file '" + input + "'";
+      for (const auto& v : vars.value_or(std::vector<std::string>{})) j.argv.insert(j.argv.end(), {"--var", v});
+    }
     for (const auto& v : a.vars) j.argv.insert(j.argv.end(), {"--var", v});
     for (const auto& s : a.sets) j.argv.insert(j.argv.end(), {"--set", s});
     if (seed >= 0) j.argv.insert(j.argv.end(), {"--set", "seed=" + std::to_string(seed)});
@@ -124,6 +130,32 @@ std::vector<Job> plan_jobs(const BatchArgs& a) {
     for (long long s : seeds) add(in, s);
   }
   return jobs;
+}
+
+// "K/N" (1 <= K <= N): the runs whose place in the whole plan is K-1 modulo
+// N, so that N slices run on N machines cover the batch once.
+std::vector<Job> shard_of(std::vector<Job> jobs, const std::string& spec) {
+  if (spec.empty()) return jobs;
+  const auto slash = spec.find('/');
+  long long k = 0, n = 0;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t used = 0;
+    k = std::stoll(spec.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("k");
+    const std::string rest = spec.substr(slash + 1);
+    n = std::stoll(rest, &used);
+    if (used != rest.size()) throw std::invalid_argument("n");
+  } catch (const std::exception&) {
+    n = 0;
+  }
+  if (n < 1 || k < 1 || k > n)
+    throw core::InputError(core::SourceLocation("command line", 0, 0, "--shard " + spec),
+                           "expected K/N with 1 <= K <= N, e.g. 2/8");
+  std::vector<Job> slice;
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    if (static_cast<long long>(i % static_cast<std::size_t>(n)) == k - 1) slice.push_back(std::move(jobs[i]));
+  return slice;
 }
 
 void start(Job& j) {
@@ -152,12 +184,21 @@ std::string format_duration(double s) {
   return buf;
 }
 
+// On a terminal one bar redrawn in place; elsewhere (a log file, a job
+// array's output) a plain line per finished run.
 void progress(std::size_t done, std::size_t total, std::size_t failed, double elapsed) {
+  const double eta = done ? elapsed / done * (total - done) : 0;
+  if (!isatty(STDERR_FILENO)) {
+    if (done == 0) return;
+    std::cerr << "wallslam batch: " << done << "/" << total << " runs" << (failed ? ", " + std::to_string(failed) + " failed" : "")
+              << ", " << format_duration(elapsed) << " elapsed" << (done < total ? ", ETA " + format_duration(eta) : "")
+              << "\n";
+    return;
+  }
   const int width = 30;
   const int filled = total ? int(width * done / total) : width;
   std::string bar(filled, '=');
   if (filled < width) bar += '>' + std::string(width - filled - 1, ' ');
-  const double eta = done ? elapsed / done * (total - done) : 0;
   std::cerr << "\r[" << bar << "] " << done << "/" << total << " runs" << (failed ? ", " + std::to_string(failed) + " failed" : "")
             << ", " << format_duration(elapsed) << " elapsed" << (done && done < total ? ", ETA " + format_duration(eta) : "")
             << "   " << std::flush;
@@ -179,7 +220,7 @@ std::string csv_field(const std::string& s) {
 }
 
 int run(const BatchArgs& a) {
-  std::vector<Job> jobs = plan_jobs(a);
+  std::vector<Job> jobs = shard_of(plan_jobs(a), a.shard);
   if (a.dry_run) {
     for (const auto& j : jobs) std::cout << core::join(j.argv, " ") << "\n";
     return kExitOk;
@@ -188,14 +229,25 @@ int run(const BatchArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t next = 0, done = 0, failed = 0;
   std::map<pid_t, std::size_t> running;
-  progress(0, jobs.size(), 0, 0);
+  const auto show = [&] {
+    if (!a.quiet)
+      progress(done, jobs.size(), failed, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  };
+  show();
   while (done < jobs.size()) {
     while (running.size() < static_cast<std::size_t>(a.jobs) && next < jobs.size()) {
-      start(jobs[next]);
-      if (jobs[next].pid) running[jobs[next].pid] = next;
+      Job& j = jobs[next++];
+      if (!j.input_error.empty()) {
+        if (!a.quiet) std::cerr << (isatty(STDERR_FILENO) ? "\r" : "") << "wallslam batch: " << j.name << ": " << j.input_error << "\n";
+        ++done, ++failed;
+        show();
+        continue;
+      }
+      start(j);
+      if (j.pid) running[j.pid] = static_cast<std::size_t>(&j - jobs.data());
       else ++done, ++failed;
-      ++next;
     }
+    if (running.empty()) continue;
     int status = 0;
     const pid_t pid = waitpid(-1, &status, 0);
     if (pid <= 0) break;
@@ -207,9 +259,9 @@ int run(const BatchArgs& a) {
     running.erase(it);
     ++done;
     if (j.exit_code != 0) ++failed;
-    progress(done, jobs.size(), failed, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    show();
   }
-  std::cerr << "\n";
+  if (!a.quiet && isatty(STDERR_FILENO)) std::cerr << "\n";
 
   // One row per run: its status, what metrics.json counted, and the evaluation.
   std::vector<std::map<std::string, std::string>> rows;
@@ -221,6 +273,11 @@ int run(const BatchArgs& a) {
     row["input"] = j.input;
     row["seed"] = j.seed >= 0 ? std::to_string(j.seed) : "";
     row["wall_s"] = std::to_string(j.wall_s);
+    if (!j.input_error.empty()) {
+      row["status"] = "failed: " + j.input_error;
+      rows.push_back(std::move(row));
+      continue;
+    }
     row["status"] = j.exit_code == 0 ? "ok" : "failed (exit " + std::to_string(j.exit_code) + "): " + last_error_line(j.dir / "log.txt");
     for (const auto& [k, v] : summarize_run(j.dir, a.eval_est, a.align)) {
       row[k] = v;
@@ -239,8 +296,9 @@ int run(const BatchArgs& a) {
     csv += "\n";
   }
   core::io::write_file_atomic(fs::path(a.out) / "summary.csv", csv);
-  std::cerr << "wallslam: " << jobs.size() - failed << " of " << jobs.size() << " runs ok; summary in "
-            << (fs::path(a.out) / "summary.csv").string() << "\n";
+  if (!a.quiet)
+    std::cerr << "wallslam: " << jobs.size() - failed << " of " << jobs.size() << " runs ok; summary in "
+              << (fs::path(a.out) / "summary.csv").string() << "\n";
   return failed ? kExitFailure : kExitOk;
 }
 
@@ -261,6 +319,9 @@ CommandFn add_batch_command(CLI::App& app) {
   cmd->add_option("--align", args->align, "Alignment of the evaluation: none, first or se2")
       ->check(CLI::IsMember({"none", "first", "se2"}));
   cmd->add_flag("--dry-run", args->dry_run, "Print the runs' command lines and exit");
+  cmd->add_option("--shard", args->shard,
+                  "K/N: only the K-th of N disjoint slices of the runs (Slurm job arrays, indexed jobs, GNU parallel)");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress or summary line on stderr");
   return [args] { return run(*args); };
 }
 
