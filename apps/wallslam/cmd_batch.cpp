@@ -19,6 +19,7 @@
 
 #include "commands.hpp"
 #include "run_evaluation.hpp"
+#include "summary_table.hpp"
 #include "wallslam/io/atomic_file.hpp"
 #include "wallslam/registry.hpp"
 #include "wallslam/strings.hpp"
@@ -48,6 +49,7 @@ struct Job {
   long long seed = -1;
   std::vector<std::string> argv;
   std::string input_error;  // why the run cannot start (its row says so)
+  std::size_t plan_index = 0;  // place in the whole batch (the same in every shard)
   fs::path dir;
   pid_t pid = 0;
   int exit_code = -1;
@@ -111,6 +113,7 @@ std::vector<Job> plan_jobs(const BatchArgs& a) {
     for (int k = 2; names.count(name); ++k) name += "_" + std::to_string(k);
     names.insert(name);
     j.name = name;
+    j.plan_index = jobs.size();
     j.dir = fs::path(a.out) / name;
     j.argv = {cli, "run", a.pipeline, "--out", j.dir.string(), "-q"};
     if (!input.empty()) {
@@ -212,13 +215,6 @@ std::string last_error_line(const fs::path& log) {
   return last;
 }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
 int run(const BatchArgs& a) {
   std::vector<Job> jobs = shard_of(plan_jobs(a), a.shard);
   if (a.dry_run) {
@@ -264,37 +260,28 @@ int run(const BatchArgs& a) {
   if (!a.quiet && isatty(STDERR_FILENO)) std::cerr << "\n";
 
   // One row per run: its status, what metrics.json counted, and the evaluation.
-  std::vector<std::map<std::string, std::string>> rows;
-  std::vector<std::string> columns = {"run", "input", "seed", "status", "wall_s"};
-  std::set<std::string> seen(columns.begin(), columns.end());
+  SummaryTable table;
+  table.columns = {"job", "run", "input", "seed", "status", "wall_s"};
   for (const auto& j : jobs) {
     std::map<std::string, std::string> row;
+    row["job"] = std::to_string(j.plan_index);
     row["run"] = j.name;
     row["input"] = j.input;
     row["seed"] = j.seed >= 0 ? std::to_string(j.seed) : "";
     row["wall_s"] = std::to_string(j.wall_s);
     if (!j.input_error.empty()) {
       row["status"] = "failed: " + j.input_error;
-      rows.push_back(std::move(row));
+      table.rows.push_back(std::move(row));
       continue;
     }
     row["status"] = j.exit_code == 0 ? "ok" : "failed (exit " + std::to_string(j.exit_code) + "): " + last_error_line(j.dir / "log.txt");
     for (const auto& [k, v] : summarize_run(j.dir, a.eval_est, a.align)) {
       row[k] = v;
-      if (seen.insert(k).second) columns.push_back(k);
+      table.add_column(k);
     }
-    rows.push_back(std::move(row));
+    table.rows.push_back(std::move(row));
   }
-  std::string csv;
-  for (std::size_t i = 0; i < columns.size(); ++i) csv += (i ? "," : "") + csv_field(columns[i]);
-  csv += "\n";
-  for (const auto& row : rows) {
-    for (std::size_t i = 0; i < columns.size(); ++i) {
-      auto it = row.find(columns[i]);
-      csv += (i ? "," : "") + csv_field(it == row.end() ? "" : it->second);
-    }
-    csv += "\n";
-  }
+  const std::string csv = table.to_csv();
   core::io::write_file_atomic(fs::path(a.out) / "summary.csv", csv);
   if (!a.quiet)
     std::cerr << "wallslam: " << jobs.size() - failed << " of " << jobs.size() << " runs ok; summary in "
@@ -304,12 +291,33 @@ int run(const BatchArgs& a) {
 
 }  // namespace
 
+struct MergeArgs {
+  std::vector<std::string> dirs;
+  std::string out;
+};
+
+int merge(const MergeArgs& m) {
+  std::vector<fs::path> files;
+  for (const auto& d : m.dirs) files.push_back(fs::path(d) / "summary.csv");
+  const SummaryTable t = merge_summaries(files);
+  fs::create_directories(m.out);
+  core::io::write_file_atomic(fs::path(m.out) / "summary.csv", t.to_csv());
+  std::cerr << "wallslam: " << t.rows.size() << " runs from " << files.size() << " slices; summary in "
+            << (fs::path(m.out) / "summary.csv").string() << "\n";
+  return kExitOk;
+}
+
 CommandFn add_batch_command(CLI::App& app) {
   auto args = std::make_shared<BatchArgs>();
+  auto merge_args = std::make_shared<MergeArgs>();
   CLI::App* cmd = app.add_subcommand("batch", "Run a pipeline once per input (rawlog or world) and seed; summary.csv");
-  cmd->add_option("pipeline", args->pipeline, "Pipeline YAML file")->required()->check(CLI::ExistingFile);
+  CLI::App* merge_cmd = cmd->add_subcommand("merge", "One summary.csv from the slices of a sharded batch (--shard)");
+  merge_cmd->add_option("dirs", merge_args->dirs, "The slices' output folders")->required()->check(CLI::ExistingDirectory);
+  merge_cmd->add_option("--out,-o", merge_args->out, "Output folder of the merged summary.csv")->required();
+  // Not required here, so that `batch merge` needs neither; run() asks.
+  cmd->add_option("pipeline", args->pipeline, "Pipeline YAML file")->check(CLI::ExistingFile);
   cmd->add_option("inputs", args->inputs, "Rawlogs (bound to ${RAWLOG}) or world files (${WORLD}, ${ROUTE})");
-  cmd->add_option("--out,-o", args->out, "Output folder: DIR/<run>/ and DIR/summary.csv")->required();
+  cmd->add_option("--out,-o", args->out, "Output folder: DIR/<run>/ and DIR/summary.csv");
   cmd->add_option("--seeds", args->seeds, "Seeds to run each input with, e.g. 1-50 or 1,3,7");
   cmd->add_option("-j,--jobs", args->jobs, "Runs at once")->check(CLI::Range(1, 64));
   cmd->add_option("--set", args->sets, "Override for every run (as in `wallslam run`)");
@@ -322,7 +330,12 @@ CommandFn add_batch_command(CLI::App& app) {
   cmd->add_option("--shard", args->shard,
                   "K/N: only the K-th of N disjoint slices of the runs (Slurm job arrays, indexed jobs, GNU parallel)");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress or summary line on stderr");
-  return [args] { return run(*args); };
+  return [args, merge_args, merge_cmd] {
+    if (merge_cmd->parsed()) return merge(*merge_args);
+    if (args->pipeline.empty() || args->out.empty())
+      throw core::InputError(core::SourceLocation("command line"), "expected a pipeline and --out DIR (or `batch merge`)");
+    return run(*args);
+  };
 }
 
 }  // namespace wallslam::app

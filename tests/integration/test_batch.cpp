@@ -78,3 +78,60 @@ TEST(Batch, ABadShardIsRefusedWithWhatWasExpected) {
     EXPECT_NE(r.err.find("expected K/N with 1 <= K <= N"), std::string::npos) << bad << ": " << r.err;
   }
 }
+
+namespace {
+
+// summary.csv without the columns that time the runs.
+std::vector<std::string> untimed(const std::string& csv) {
+  std::vector<std::vector<std::string>> cells;
+  for (const auto& line : lines_of(csv)) {
+    std::vector<std::string> row;
+    std::stringstream in(line);
+    for (std::string f; std::getline(in, f, ',');) row.push_back(f);
+    cells.push_back(row);
+  }
+  std::vector<std::string> out;
+  for (const auto& row : cells) {
+    std::string kept;
+    for (std::size_t i = 0; i < row.size() && i < cells[0].size(); ++i) {
+      const std::string& name = cells[0][i];
+      if (name == "wall_s" || name.find("real_time_factor") != std::string::npos) continue;
+      kept += row[i] + ",";
+    }
+    out.push_back(kept);
+  }
+  return out;
+}
+
+std::vector<std::string> yard_batch(const TempDir& dir, const std::string& out, const std::vector<std::string>& extra) {
+  std::vector<std::string> args = {"batch", (share_dir() / "pipelines/slam_sim.yaml").string(), "--seeds", "1-4",
+                                   "--var", "WORLD=../worlds/test_yard.yaml", "--var",
+                                   "ROUTE=../worlds/test_yard_route.yaml", "--set", "sim.duration=20", "--set",
+                                   "slam.min_localised_share=0", "-o", (dir / out).string(), "-q", "-j", "2"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+}  // namespace
+
+TEST(Batch, ThreeSlicesMergedGiveThePlainBatchsSummary) {
+  TempDir dir("batch_merge");
+  ASSERT_EQ(run_cli(yard_batch(dir, "plain", {})).exit_code, 0);
+  for (const char* k : {"1", "2", "3"})
+    ASSERT_EQ(run_cli(yard_batch(dir, std::string("slice") + k, {"--shard", std::string(k) + "/3"})).exit_code, 0);
+  const auto merged = run_cli({"batch", "merge", (dir / "slice1").string(), (dir / "slice2").string(),
+                               (dir / "slice3").string(), "-o", (dir / "merged").string()});
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_EQ(untimed(read_file(dir / "merged/summary.csv")), untimed(read_file(dir / "plain/summary.csv")));
+
+  // A slice given twice overlaps itself.
+  const auto twice = run_cli({"batch", "merge", (dir / "slice1").string(), (dir / "slice1").string(), "-o",
+                              (dir / "bad").string()});
+  EXPECT_NE(twice.exit_code, 0);
+  EXPECT_NE(twice.err.find("slices overlap"), std::string::npos) << twice.err;
+  // A file that is no batch summary says what was expected.
+  write_file(dir / "other/summary.csv", "a,b\n1,2\n");
+  const auto other = run_cli({"batch", "merge", (dir / "other").string(), "-o", (dir / "bad").string()});
+  EXPECT_NE(other.exit_code, 0);
+  EXPECT_NE(other.err.find("expected a batch summary with a `job` column"), std::string::npos) << other.err;
+}
