@@ -114,7 +114,7 @@ std::vector<std::string> yard_batch(const TempDir& dir, const std::string& out, 
 
 }  // namespace
 
-TEST(Batch, ThreeSlicesMergedGiveThePlainBatchsSummary) {
+TEST(Batch, ThreeSlicesMergedAndADaskClusterGiveThePlainBatchsSummary) {
   TempDir dir("batch_merge");
   ASSERT_EQ(run_cli(yard_batch(dir, "plain", {})).exit_code, 0);
   for (const char* k : {"1", "2", "3"})
@@ -123,6 +123,18 @@ TEST(Batch, ThreeSlicesMergedGiveThePlainBatchsSummary) {
                                (dir / "slice3").string(), "-o", (dir / "merged").string()});
   ASSERT_EQ(merged.exit_code, 0) << merged.err;
   EXPECT_EQ(untimed(read_file(dir / "merged/summary.csv")), untimed(read_file(dir / "plain/summary.csv")));
+
+  // The same batch, one Dask task per run on a LocalCluster of two workers.
+  std::string command = "/usr/bin/python3 '" + (source_dir() / "scripts/dask_batch.py").string() + "' --workers 2 --cli '" +
+                        WALLSLAM_CLI + "' --";
+  auto args = yard_batch(dir, "dask", {});
+  args.erase(args.begin());  // "batch"
+  args.erase(args.end() - 3, args.end());  // -q -j 2: each task is one run
+  for (const auto& a : args) command += " '" + a + "'";
+  const auto dask = run_shell(command);
+  ASSERT_EQ(dask.exit_code, 0) << dask.err;
+  EXPECT_NE(dask.err.find("dask_batch: 4 of 4 runs ok"), std::string::npos) << dask.err;
+  EXPECT_EQ(untimed(read_file(dir / "dask/summary.csv")), untimed(read_file(dir / "plain/summary.csv")));
 
   // A slice given twice overlaps itself.
   const auto twice = run_cli({"batch", "merge", (dir / "slice1").string(), (dir / "slice1").string(), "-o",
