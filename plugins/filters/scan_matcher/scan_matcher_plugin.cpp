@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "point_to_line_icp.hpp"
+#include "scan_matcher_parameters.hpp"
 #include "scan_points.hpp"
 #include "wallslam/geometry/tilt.hpp"
 #include "wallslam/registry.hpp"
@@ -21,29 +22,8 @@ class ScanMatcher : public Node {
     PluginSpec s("scan_matcher", PluginKind::Filter,
                  "Refines the dead-reckoned motion between scans by point-to-line ICP of each scan on the one "
                  "before, with the motion as its prior");
-    s.param("enabled", true, "", "false: the dead-reckoned motion is passed on unchanged (to compare)");
-    s.param("only_odometry_heading", true, "",
-            "Refine only motions whose turn is the odometry's alone (no IMU, or an IMU outage): a gyro's "
-            "turn is better than a scan match's");
-    s.param("max_range", 30.0, "m", "Points further away are not matched (their bearing error grows with range)")
-        .min(0.5);
-    s.param("max_distance", 0.5, "m", "Correspondence distance of the first iterations").min(0.01);
-    s.param("min_distance", 0.15, "m", "Correspondence distance the match shrinks to").min(0.005);
-    s.param("max_iterations", 30, "", "Gauss-Newton iterations at most").range(1, 1000);
-    s.param("point_sigma", 0.03, "m", "A point's distance from its line (noise)").min(1e-4);
-    s.param("effective_points", 5.0, "",
-            "The scans count as at most this many independent points (neighbouring residuals are correlated)")
-        .min(1);
-    s.param("normal_neighbours", 3, "", "Neighbours on each side (beam order) that fix a point's line").range(1, 50);
-    s.param("normal_radius", 0.25, "m", "How far apart consecutive points of one line may lie").min(0.01);
-    s.param("normal_radius_per_m", 0.05, "m/m", "...plus this much per metre of range").min(0);
-    s.param("max_line_residual", 0.03, "m", "How straight those neighbours must be").min(1e-4);
-    s.param("min_matches", 40, "", "Fewer matched points: the motion stays dead reckoning").range(3, 1000000);
-    s.param("min_match_fraction", 0.3, "", "Matched share of the points, or dead reckoning").range(0, 1);
-    s.param("gate_chi2", 16.3, "",
-            "A match further than this (chi-square, 3 dof; 16.3 = 99.9 %) from the dead-reckoned motion is "
-            "refused")
-        .min(0);
+    matcher_params().declare(s);
+    icp_params().declare(s);
     s.subscribes_port<msgs::laser_scan_t>("scan", "Laser scans");
     s.subscribes_port<msgs::motion_t>("motion", "Dead-reckoned motion between scans");
     s.publishes_port<msgs::motion_t>("motion", "The motion, refined where the scans agree on it");
@@ -51,22 +31,9 @@ class ScanMatcher : public Node {
   }
 
   explicit ScanMatcher(NodeContext& ctx) : ctx_(ctx), pub_(ctx.publisher<msgs::motion_t>("motion")) {
-    const Params& p = ctx.params();
-    icp_.max_distance = p.get_double("max_distance");
-    icp_.min_distance = std::min(icp_.max_distance, p.get_double("min_distance"));
-    icp_.max_iterations = static_cast<int>(p.get_int("max_iterations"));
-    icp_.point_sigma = p.get_double("point_sigma");
-    icp_.effective_points = p.get_double("effective_points");
-    icp_.normal_neighbours = static_cast<int>(p.get_int("normal_neighbours"));
-    icp_.normal_radius = p.get_double("normal_radius");
-    icp_.normal_radius_per_m = p.get_double("normal_radius_per_m");
-    icp_.max_line_residual = p.get_double("max_line_residual");
-    icp_.min_matches = static_cast<int>(p.get_int("min_matches"));
-    icp_.min_match_fraction = p.get_double("min_match_fraction");
-    enabled_ = p.get_bool("enabled");
-    only_odometry_heading_ = p.get_bool("only_odometry_heading");
-    max_range_ = p.get_double("max_range");
-    gate_chi2_ = p.get_double("gate_chi2");
+    options_ = matcher_params().read(ctx.params());
+    icp_ = icp_params().read(ctx.params());
+    icp_.min_distance = std::min(icp_.max_distance, icp_.min_distance);
     ctx.subscribe<msgs::laser_scan_t>("scan", [this](const msgs::laser_scan_t& s) { scans_.push_back(s); });
     ctx.subscribe<msgs::motion_t>("motion", [this](const msgs::motion_t& m) { on_motion(m); });
   }
@@ -99,9 +66,9 @@ class ScanMatcher : public Node {
     scans_.pop_front();
     msgs::motion_t out = m;
     const bool first = m.flags & msgs::motion_t::FLAG_FIRST;
-    const bool wanted = !only_odometry_heading_ || (m.flags & msgs::motion_t::FLAG_ODOMETRY_HEADING);
+    const bool wanted = !options_.only_odometry_heading || (m.flags & msgs::motion_t::FLAG_ODOMETRY_HEADING);
     if (!wanted && !first) ++with_inertial_;
-    if (enabled_ && wanted && !first && reference_) refine(out, points);
+    if (options_.enabled && wanted && !first && reference_) refine(out, points);
     reference_ = std::move(points);
     pub_.publish(out);
   }
@@ -119,7 +86,7 @@ class ScanMatcher : public Node {
       ++too_few_;
       return;
     }
-    if (r.prior_mahalanobis2 > gate_chi2_) {
+    if (r.prior_mahalanobis2 > options_.gate_chi2) {
       ++refused_gate_;
       return;
     }
@@ -142,7 +109,7 @@ class ScanMatcher : public Node {
         {scan.sensor_pose[0], scan.sensor_pose[1], scan.sensor_pose[2]}, m.pitch, m.roll);
     const double ground = -(s.laser_height - kGroundMargin);
     for (const features::ScanPoint& p : s.beams)
-      if (p.valid && p.range <= max_range_ && !(s.laser_height > kGroundMargin && p.height < ground))
+      if (p.valid && p.range <= options_.max_range && !(s.laser_height > kGroundMargin && p.height < ground))
         out.push_back(offset + p.h);
     return out;
   }
@@ -150,9 +117,8 @@ class ScanMatcher : public Node {
   static constexpr double kGroundMargin = 0.1;  // m: returns this close to the ground are ground
   NodeContext& ctx_;
   Publisher<msgs::motion_t> pub_;
+  ScanMatcherOptions options_;
   IcpOptions icp_;
-  bool enabled_ = true, only_odometry_heading_ = true;
-  double max_range_ = 30, gate_chi2_ = 16.3;
   std::deque<msgs::laser_scan_t> scans_;
   std::optional<std::vector<Eigen::Vector2d>> reference_;  // the previous scan's points
   int64_t motions_ = 0, with_inertial_ = 0, matched_ = 0, refused_gate_ = 0, too_few_ = 0, without_scan_ = 0;

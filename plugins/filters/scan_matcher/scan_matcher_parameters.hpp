@@ -1,0 +1,20 @@
+#pragma once
+// The scan matcher's parameters, declared once: the node's own and the
+// ICP's (point_to_line_icp.hpp), each bound to its options field.
+
+#include "point_to_line_icp.hpp"
+#include "wallslam/param_table.hpp"
+
+namespace wallslam::filters {
+
+struct ScanMatcherOptions {
+  bool enabled = true;
+  bool only_odometry_heading = true;  // refine only turns without a gyro
+  double max_range = 30;              // m
+  double gate_chi2 = 16.3;            // 3 dof, 99.9 %
+};
+
+const core::ParamTable<ScanMatcherOptions>& matcher_params();
+const core::ParamTable<IcpOptions>& icp_params();
+
+}  // namespace wallslam::filters
