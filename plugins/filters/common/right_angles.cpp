@@ -32,19 +32,23 @@ LineAngle line_angle(const Vec2& p0, const Vec2& p1) {
   return a;
 }
 
+// How far two line angles are from parallel or perpendicular (rad, signed).
+double off_right_angle(double a, double b) {
+  const double quarter = geometry::kPi / 2;
+  const double d = geometry::angle_diff(a, b);
+  return d - quarter * std::round(d / quarter);
+}
+
 }  // namespace
 
 double WallSlam::wall_length(const MapWall& w) const {
   return (backend_->point(w.p[1]) - backend_->point(w.p[0])).norm();
 }
 
-// How far two walls are from parallel or perpendicular (rad, signed).
 double WallSlam::off_square(const MapWall& a, const MapWall& b) const {
   const Vec2 da = backend_->point(a.p[1]) - backend_->point(a.p[0]);
   const Vec2 db = backend_->point(b.p[1]) - backend_->point(b.p[0]);
-  const double quarter = geometry::kPi / 2;
-  const double d = geometry::angle_diff(std::atan2(da.y(), da.x()), std::atan2(db.y(), db.x()));
-  return d - quarter * std::round(d / quarter);
+  return off_right_angle(std::atan2(da.y(), da.x()), std::atan2(db.y(), db.x()));
 }
 
 void WallSlam::choose_axis() {
@@ -128,9 +132,7 @@ void WallSlam::square_observation(const Observation& o) {
   const Vec2 q0 = place_point(pose, o.q[0], o.geometry).point, q1 = place_point(pose, o.q[1], o.geometry).point;
   const LineAngle seen = line_angle(q0, q1);
   const LineAngle b = line_angle(backend_->point(axis.p[0]), backend_->point(axis.p[1]));
-  const double quarter = geometry::kPi / 2;
-  const double d = geometry::angle_diff(seen.angle, b.angle);
-  const double off = d - quarter * std::round(d / quarter);
+  const double off = off_right_angle(seen.angle, b.angle);
   if (std::abs(off) > geometry::deg2rad(options_.right_angle_tolerance_deg)) return;
   squared_tracks_.insert(o.msg->track_id);
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(1, 7);
