@@ -21,6 +21,7 @@
 #include "run_evaluation.hpp"
 #include "summary_table.hpp"
 #include "wallslam/io/atomic_file.hpp"
+#include "wallslam/progress.hpp"
 #include "wallslam/registry.hpp"
 #include "wallslam/strings.hpp"
 
@@ -179,32 +180,16 @@ void start(Job& j) {
   posix_spawn_file_actions_destroy(&actions);
 }
 
-std::string format_duration(double s) {
-  char buf[32];
-  if (s >= 3600) std::snprintf(buf, sizeof buf, "%dh%02dm", int(s / 3600), int(std::fmod(s, 3600) / 60));
-  else if (s >= 60) std::snprintf(buf, sizeof buf, "%dm%02ds", int(s / 60), int(std::fmod(s, 60)));
-  else std::snprintf(buf, sizeof buf, "%.0fs", s);
-  return buf;
-}
-
-// On a terminal one bar redrawn in place; elsewhere (a log file, a job
-// array's output) a plain line per finished run.
-void progress(std::size_t done, std::size_t total, std::size_t failed, double elapsed) {
-  const double eta = done ? elapsed / done * (total - done) : 0;
-  if (!isatty(STDERR_FILENO)) {
-    if (done == 0) return;
-    std::cerr << "wallslam batch: " << done << "/" << total << " runs" << (failed ? ", " + std::to_string(failed) + " failed" : "")
-              << ", " << format_duration(elapsed) << " elapsed" << (done < total ? ", ETA " + format_duration(eta) : "")
-              << "\n";
-    return;
-  }
-  const int width = 30;
-  const int filled = total ? int(width * done / total) : width;
-  std::string bar(filled, '=');
-  if (filled < width) bar += '>' + std::string(width - filled - 1, ' ');
-  std::cerr << "\r[" << bar << "] " << done << "/" << total << " runs" << (failed ? ", " + std::to_string(failed) + " failed" : "")
-            << ", " << format_duration(elapsed) << " elapsed" << (done && done < total ? ", ETA " + format_duration(eta) : "")
-            << "   " << std::flush;
+// One line per finished run off a terminal (a log file, a job array's
+// output); on a terminal one line redrawn in place.
+core::ProgressSample batch_progress(std::size_t done, std::size_t total, std::size_t failed, double elapsed) {
+  core::ProgressSample p;
+  p.elapsed_s = elapsed;
+  p.fraction = total ? double(done) / double(total) : 1.0;
+  p.count = done;
+  p.unit = "of " + std::to_string(total) + " runs";
+  if (failed) p.extra = std::to_string(failed) + " failed";
+  return p;
 }
 
 std::string last_error_line(const fs::path& log) {
@@ -225,16 +210,19 @@ int run(const BatchArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t next = 0, done = 0, failed = 0;
   std::map<pid_t, std::size_t> running;
-  const auto show = [&] {
-    if (!a.quiet)
-      progress(done, jobs.size(), failed, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  };
+  core::Console& console = core::Console::standard_error();
+  console.set_quiet(a.quiet);
+  core::ProgressOptions every_run;
+  every_run.milestone = jobs.empty() ? 1.0 : 1.0 / double(jobs.size());
+  core::ProgressMeter meter(console, "wallslam batch", every_run);
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  const auto show = [&] { meter.update(batch_progress(done, jobs.size(), failed, elapsed())); };
   show();
   while (done < jobs.size()) {
     while (running.size() < static_cast<std::size_t>(a.jobs) && next < jobs.size()) {
       Job& j = jobs[next++];
       if (!j.input_error.empty()) {
-        if (!a.quiet) std::cerr << (isatty(STDERR_FILENO) ? "\r" : "") << "wallslam batch: " << j.name << ": " << j.input_error << "\n";
+        console.message("wallslam batch: " + j.name + ": " + j.input_error);
         ++done, ++failed;
         show();
         continue;
@@ -257,7 +245,7 @@ int run(const BatchArgs& a) {
     if (j.exit_code != 0) ++failed;
     show();
   }
-  if (!a.quiet && isatty(STDERR_FILENO)) std::cerr << "\n";
+  meter.finish(batch_progress(done, jobs.size(), failed, elapsed()));
 
   // One row per run: its status, what metrics.json counted, and the evaluation.
   SummaryTable table;

@@ -7,8 +7,8 @@
 #include "commands.hpp"
 #include "pipeline_options.hpp"
 #include "wallslam/clock.hpp"
+#include "wallslam/console.hpp"
 #include "wallslam/io/atomic_file.hpp"
-#include "wallslam/metrics.hpp"
 #include "wallslam/runner.hpp"
 #include "wallslam/strings.hpp"
 
@@ -26,7 +26,6 @@ struct RunArgs {
   std::string record;
   bool no_timing = false;
   bool quiet = false;
-  bool progress = false;
   bool bench = false;
   bool check = false;
   bool strict = false;
@@ -71,11 +70,11 @@ int run(const RunArgs& a) {
   options.output_dir = a.out;
   options.record_path = a.record;
   options.timing_in_metrics = !a.no_timing;
-  options.progress = a.progress;
+  options.progress = !a.quiet;
   options.peer_timeout_s = a.peer_timeout;
   options.max_input_seconds = a.max_seconds;
   options.strict = a.strict;
-  core::NodeMetrics::set_quiet(a.quiet);
+  core::Console::standard_error().set_quiet(a.quiet);
   core::install_interrupt_handlers();
 
   const fs::path out_dir = a.out.empty() ? fs::path(plan.config.output_dir) : fs::path(a.out);
@@ -112,8 +111,9 @@ CommandFn add_run_command(CLI::App& app) {
                   "Stop after this many seconds of input (log or simulated time); the outputs cover that part")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-timing", args->no_timing, "Leave timing out of metrics.json (byte-reproducible)");
-  cmd->add_flag("--quiet,-q", args->quiet, "No warnings or summary on stderr");
-  cmd->add_flag("--progress", args->progress, "Show progress on stderr");
+  cmd->add_flag("--quiet,-q", args->quiet,
+                "No progress, warnings or summary on stderr (progress is one line redrawn on a terminal, "
+                "a plain line every 10% elsewhere)");
   cmd->add_flag("--bench", args->bench, "Print wall time and real-time factor");
   cmd->add_flag("--check", args->check, "Only load and validate the pipeline");
   cmd->add_flag("--strict", args->strict, "Any fault fails the run (non-zero exit; outputs still written)");

@@ -11,6 +11,7 @@
 #include "pipeline_options.hpp"
 #include "share_dir.hpp"
 #include "wallslam/clock.hpp"
+#include "wallslam/console.hpp"
 #include "wallslam/io/atomic_file.hpp"
 #include "wallslam/runner.hpp"
 
@@ -79,7 +80,8 @@ int run(const SimulateArgs& a) {
   const core::PipelinePlan plan = options.load(registry);
   core::RunOptions run;
   run.write_metrics = false;
-  core::NodeMetrics::set_quiet(a.quiet);
+  run.progress = !a.quiet;
+  core::Console::standard_error().set_quiet(a.quiet);
   core::install_interrupt_handlers();
   const core::RunReport report = core::run_pipeline(plan, run);
   if (a.bench) {
@@ -108,7 +110,7 @@ CommandFn add_simulate_command(CLI::App& app) {
   cmd->add_option("--robot", args->robot, "Robot file (default: share/robots/artv2.yaml)")->check(CLI::ExistingFile);
   cmd->add_option("--set", args->sets, "Simulator parameter, e.g. --set laser_nan=0.01 (see `wallslam plugins simulator`)");
   cmd->add_flag("--bench", args->bench, "Print wall time and real-time factor");
-  cmd->add_flag("--quiet,-q", args->quiet, "No warnings or summary on stderr");
+  cmd->add_flag("--quiet,-q", args->quiet, "No progress, warnings or summary on stderr");
   return [args] { return run(*args); };
 }
 

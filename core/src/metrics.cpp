@@ -2,14 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iostream>
 #include <numeric>
 
+#include "wallslam/console.hpp"
+
 namespace wallslam::core {
-
-static bool g_quiet = false;  // set once by the CLI before a run
-
-void NodeMetrics::set_quiet(bool quiet) { g_quiet = quiet; }
 
 int64_t NodeMetrics::counter(const std::string& name) const {
   auto it = counters_.find(name);
@@ -25,11 +22,9 @@ void NodeMetrics::fault(const std::string& kind, const std::string& message) {
   const int64_t n = ++faults_[kind];
   // First three, then every power of ten: visible without flooding.
   const bool power_of_ten = n >= 10 && std::pow(10.0, std::floor(std::log10(double(n)))) == double(n);
-  if (!g_quiet && (n <= 3 || power_of_ten)) {
-    std::cerr << "wallslam: warning: [" << node_ << "] " << message;
-    if (n > 1) std::cerr << " (" << kind << " x" << n << ")";
-    std::cerr << "\n";
-  }
+  if (n <= 3 || power_of_ten)
+    Console::standard_error().message("wallslam: warning: [" + node_ + "] " + message +
+                                      (n > 1 ? " (" + kind + " x" + std::to_string(n) + ")" : ""));
 }
 
 void NodeMetrics::dropped(const std::string& kind, const std::string& port, const std::string& message) {

@@ -6,7 +6,6 @@
 #include <chrono>
 #include <csignal>
 #include <fstream>
-#include <iomanip>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -15,6 +14,7 @@
 #include "wallslam/clock.hpp"
 #include "wallslam/io/atomic_file.hpp"
 #include "wallslam/io/json_text.hpp"
+#include "wallslam/progress.hpp"
 #include "wallslam/random.hpp"
 #include "wallslam/strings.hpp"
 
@@ -218,11 +218,38 @@ SourceNode* earliest_source(const std::vector<Instance>& nodes, int64_t* when) {
   return best;
 }
 
-void print_progress(int64_t first, int64_t now, uint64_t steps, Clock::time_point t0) {
-  const double sim = utime_to_seconds(now - first);
-  std::cerr << "\r  sim " << std::fixed << std::setprecision(1) << sim << " s, " << steps
-            << " steps, " << std::setprecision(0) << sim / std::max(1e-9, seconds_since(t0))
-            << "x real time   " << std::flush;
+// "slam_rawlog.yaml, seed 1: aces.rawlog": the pipeline, its seed and the
+// files its sources read (their path parameters).
+std::string run_label(const PipelinePlan& plan) {
+  std::vector<std::string> inputs;
+  for (const auto& n : plan.nodes) {
+    if (n.plugin->spec.kind != PluginKind::Source) continue;
+    for (const auto& p : n.plugin->spec.params) {
+      if (p.type != ParamType::Path || !n.params.has(p.name)) continue;
+      const auto* file = std::get_if<std::string>(&n.params.all().at(p.name));
+      if (file && !file->empty()) inputs.push_back(fs::path(*file).filename().string());
+    }
+  }
+  std::string label = plan.config.file.filename().string() + ", seed " + std::to_string(plan.config.seed);
+  if (!inputs.empty()) label += ": " + join(inputs, ", ");
+  return label;
+}
+
+std::optional<double> fraction_done(const std::vector<Instance>& nodes) {
+  std::optional<double> best;
+  for (const auto& i : nodes)
+    if (const auto f = i.node->fraction_done()) best = std::max(best.value_or(0.0), *f);
+  return best;
+}
+
+ProgressSample run_progress(const std::vector<Instance>& nodes, const RunReport& r, int64_t now, Clock::time_point t0) {
+  ProgressSample s;
+  s.elapsed_s = seconds_since(t0);
+  s.fraction = fraction_done(nodes);
+  s.input_s = r.source_steps ? utime_to_seconds(now - r.first_utime) : 0.0;
+  s.count = r.source_steps;
+  s.unit = "source steps";
+  return s;
 }
 
 // "faults: none", or "faults: 12 (slam.walls_unmatched 10, dead_reckoning.extrapolated 2)".
@@ -297,6 +324,7 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
   if (!options.record_path.empty()) bus.record(options.record_path, [&] { return now_utime; });
 
   std::vector<Instance> nodes;
+  const std::string label = run_label(plan);
   for (const auto& np : plan.nodes) {
     if (!options.only.empty() && !options.only.count(np.name)) continue;
     Instance inst;
@@ -305,6 +333,7 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
     inst.context = std::make_unique<NodeContext>(
         np.name, np.plugin->spec, np.params, np.wiring, bus, plan.robot,
         derive_seed(plan.config.seed, np.name.c_str()), report.output_dir, *inst.metrics);
+    inst.context->set_run_label(label);
     inst.node = np.plugin->factory(*inst.context);
     inst.source = dynamic_cast<SourceNode*>(inst.node.get());
     nodes.push_back(std::move(inst));
@@ -321,6 +350,8 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
   }
 
   const auto t0 = Clock::now();
+  std::optional<ProgressMeter> meter;
+  if (options.progress) meter.emplace(Console::standard_error(), "wallslam");
   std::exception_ptr failure;
   if (split && !split->driver()) {
     split->serve();
@@ -348,8 +379,7 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
       if (split) split->sync();
       else bus.drain();
       ++report.source_steps;
-      if (options.progress && report.source_steps % 2000 == 0)
-        print_progress(report.first_utime, now_utime, report.source_steps, t0);
+      if (meter && meter->due(seconds_since(t0))) meter->update(run_progress(nodes, report, now_utime, t0));
     }
     } catch (const InputError&) {
       // Bad input in the middle of a run: keep what was produced so far.
@@ -374,7 +404,7 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
     split->end_of_stream();
   }
   report.wall_seconds = seconds_since(t0);
-  if (options.progress) std::cerr << "\n";
+  if (meter) meter->finish(run_progress(nodes, report, report.last_utime, t0));
   const double duration = utime_to_seconds(report.last_utime - report.first_utime);
   report.real_time_factor = duration / std::max(1e-9, report.wall_seconds);
   for (const auto& i : nodes)

@@ -46,7 +46,7 @@ TEST(Batch, AMissingInputFailsItsOwnRowAndTheOthersRun) {
   EXPECT_NE(r.err.find("absent: no such input file"), std::string::npos) << r.err;
   // Off a terminal: plain lines, no bar redrawn with carriage returns.
   EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("wallslam batch: 2/2 runs, 1 failed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("wallslam batch: 100%, 2 of 2 runs, 1 failed"), std::string::npos) << r.err;
   const auto rows = lines_of(read_file(dir / "out/summary.csv"));
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_NE(rows[1].find(",ok,"), std::string::npos) << rows[1];

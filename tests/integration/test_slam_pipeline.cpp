@@ -138,14 +138,14 @@ TEST(SlamPipeline, AMissingIcpConfigFileIsRefusedWithItsName) {
 namespace {
 
 // The mock town route in the background, sent `signals` (kill arguments,
-// e.g. "-INT") one after another `gap` seconds apart, the first once its
-// progress report has counted `steps` source steps (not after a time: a
-// loaded machine gets there later, and the verdict must not change).
-CommandResult interrupted_run(const TempDir& dir, const std::vector<std::string>& signals, int steps) {
+// e.g. "-INT") one after another, the first once its progress (plain lines
+// off a terminal, one per 10% of the route) has reached `percent` (not after
+// a time: a loaded machine gets there later, and the verdict must not change).
+CommandResult interrupted_run(const TempDir& dir, const std::vector<std::string>& signals, int percent) {
   const std::string progress = (dir / "progress.txt").string();
   std::string cmd = "'" + cli().string() + "' run '" + (share_dir() / "pipelines/slam_sim.yaml").string() +
-                    "' --out '" + (dir / "run").string() + "' --progress 2> '" + progress + "' & pid=$!; " +
-                    "for i in $(seq 1 6000); do grep -q ', " + std::to_string(steps) + " steps' '" + progress +
+                    "' --out '" + (dir / "run").string() + "' 2> '" + progress + "' & pid=$!; " +
+                    "for i in $(seq 1 6000); do grep -q 'wallslam: " + std::to_string(percent) + "%' '" + progress +
                     "' && break; kill -0 $pid 2>/dev/null || break; sleep 0.05; done";
   for (const auto& signal : signals) cmd += "; kill " + signal + " $pid";
   cmd += "; wait $pid";
@@ -155,11 +155,10 @@ CommandResult interrupted_run(const TempDir& dir, const std::vector<std::string>
 }  // namespace
 
 TEST(SlamPipeline, AnInterruptedRunWritesWhatItHas) {
-  // Stopped part of the way along the route (2,000 steps, about 44 s of
-  // it), every sink still writes its files, and metrics.json says the run
-  // was interrupted.
+  // Stopped part of the way along the route (a tenth of it), every sink
+  // still writes its files, and metrics.json says the run was interrupted.
   TempDir dir("slam_interrupted");
-  const auto r = interrupted_run(dir, {"-INT"}, 2000);
+  const auto r = interrupted_run(dir, {"-INT"}, 10);
   EXPECT_EQ(r.exit_code, 130) << r.err;
   const auto m = nlohmann::json::parse(read_file(dir / "run" / "metrics.json"));
   EXPECT_TRUE(m["interrupted"].get<bool>());

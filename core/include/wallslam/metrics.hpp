@@ -51,8 +51,6 @@ class NodeMetrics {
   nlohmann::ordered_json to_json() const;
   nlohmann::ordered_json timing_json() const;
 
-  static void set_quiet(bool quiet);
-
  private:
   std::string node_;
   std::map<std::string, int64_t> counters_;

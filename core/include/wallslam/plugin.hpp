@@ -136,6 +136,10 @@ class NodeContext {
   uint64_t seed() const { return seed_; }
   const std::filesystem::path& output_dir() const { return output_dir_; }
   NodeMetrics& metrics() { return metrics_; }
+  // Which run this is, in one line for the pictures' subtitles: the
+  // pipeline, its seed and the sources' inputs (set by the runner).
+  const std::string& run_label() const { return run_label_; }
+  void set_run_label(std::string label) { run_label_ = std::move(label); }
 
   bool publishes(const std::string& port) const;
   bool subscribes(const std::string& port) const;
@@ -190,6 +194,7 @@ class NodeContext {
   uint64_t seed_;
   std::filesystem::path output_dir_;
   NodeMetrics& metrics_;
+  std::string run_label_;
 };
 
 // Every plugin instance. Sinks flush in finish(); the runner calls it once at
@@ -198,6 +203,10 @@ class Node {
  public:
   virtual ~Node() = default;
   virtual void finish() {}
+  // How much of the run's work is behind, in [0, 1], for a node that knows
+  // (a log player: the part of its file read; a route's length; an explorer's
+  // time budget). The run's progress shows the largest of them.
+  virtual std::optional<double> fraction_done() const { return std::nullopt; }
 };
 
 // A node that produces data on its own clock (rawlog, simulator, ...). The

@@ -33,7 +33,7 @@ struct RunOptions {
   bool write_metrics = true;
   bool timing_in_metrics = true;       // false: metrics.json is reproducible byte for byte
   double peer_timeout_s = 30;          // split runs: how long to wait for peers
-  bool progress = false;               // print progress to stderr
+  bool progress = false;               // show progress on stderr (see progress.hpp)
   bool strict = false;                 // any fault fails the run
   double max_input_seconds = 0;        // > 0: stop once the input has run this long
 };

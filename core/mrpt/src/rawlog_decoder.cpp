@@ -103,6 +103,10 @@ class GzReadStream : public mrpt::io::CStream {
   }
   bool truncated() const { return truncated_; }
   bool corrupt() const { return corrupt_; }
+  uint64_t file_bytes_read() const {
+    const auto n = gzoffset(gz_);
+    return n > 0 ? static_cast<uint64_t>(n) : 0;
+  }
 
  private:
   gzFile gz_ = nullptr;
@@ -126,6 +130,8 @@ RawlogDecoder::RawlogDecoder(const fs::path& file) : file_(file), impl_(std::mak
 }
 
 RawlogDecoder::~RawlogDecoder() = default;
+
+uint64_t RawlogDecoder::file_bytes_read() const { return impl_->in.file_bytes_read(); }
 
 static bool convert_observation(const CObservation::Ptr& obs, ObservationData& out) {
   if (auto s = std::dynamic_pointer_cast<CObservation2DRangeScan>(obs)) out = to_msg(*s);

@@ -33,6 +33,9 @@ class RawlogDecoder {
   std::function<void(uint64_t offset)> on_record;
 
   const RawlogCounts& counts() const { return counts_; }
+  // Bytes of the file (compressed or not) consumed so far, read-ahead
+  // included: how far through the file the decoding is.
+  uint64_t file_bytes_read() const;
 
  private:
   struct Impl;

@@ -112,6 +112,16 @@ bool ExploreNode::budget_spent() const {
   return params_.max_distance > 0 && path_length_ >= params_.max_distance;
 }
 
+std::optional<double> ExploreNode::fraction_done() const {
+  std::optional<double> f;
+  if (params_.max_time > 0 && start_utime_ >= 0)
+    f = (motion_.now() - start_utime_) * 1e-6 / params_.max_time;
+  if (params_.max_distance > 0) f = std::max(f.value_or(0.0), path_length_ / params_.max_distance);
+  if (done_) f = 1.0;
+  if (f) f = std::min(1.0, *f);
+  return f;
+}
+
 WayHome::StrategyRoute ExploreNode::strategy_route() const {
   return [this](const Pose2& pose) { return strategy_->way_home(pose); };
 }

@@ -24,6 +24,8 @@ class ExploreNode : public core::Node {
   static void add_common_interface(core::PluginSpec& spec);
   ExploreNode(core::NodeContext& ctx, const StrategyFactory& make_strategy);
   void finish() override;
+  // The part of the budget (time or distance, whichever is further) spent.
+  std::optional<double> fraction_done() const override;
 
  private:
   void on_pose(const core::msgs::pose_t& m);

@@ -77,6 +77,11 @@ class CarmenPlayer : public SourceNode {
     scan_.publish(s);
   }
 
+  std::optional<double> fraction_done() const override {
+    if (timeline_.events.empty()) return 1.0;
+    return static_cast<double>(next_) / static_cast<double>(timeline_.events.size());
+  }
+
   void finish() override {
     const carmen::RepairReport& r = timeline_.report;
     auto& m = ctx_.metrics();

@@ -2,7 +2,10 @@
 
 #include <lcm/lcm.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <map>
 
 #include "wallslam/registry.hpp"
@@ -40,6 +43,8 @@ class LcmLogPlayer : public SourceNode {
     log_ = lcm_eventlog_create(file.c_str(), "r");
     if (!log_) throw InputError(SourceLocation(file), "cannot open LCM log");
     file_ = file;
+    std::error_code ec;
+    file_size_ = std::filesystem::file_size(file, ec);
     max_events_ = ctx.params().get_int("max_events");
     for (const auto& port : ctx.spec().publishes) {
       if (!ctx.publishes(port.name)) continue;
@@ -56,6 +61,12 @@ class LcmLogPlayer : public SourceNode {
   std::optional<int64_t> next_utime() override {
     if (!event_) return std::nullopt;
     return event_->timestamp;
+  }
+
+  std::optional<double> fraction_done() const override {
+    if (!event_ || file_size_ == 0) return 1.0;
+    const off_t at = ftello(log_->f);
+    return at > 0 ? std::min(1.0, static_cast<double>(at) / static_cast<double>(file_size_)) : 0.0;
   }
 
   void step() override {
@@ -132,6 +143,7 @@ class LcmLogPlayer : public SourceNode {
 
   NodeContext& ctx_;
   std::string file_;
+  uintmax_t file_size_ = 0;
   lcm_eventlog_t* log_ = nullptr;
   lcm_eventlog_event_t* event_ = nullptr;
   std::map<std::string, Channel> channels_;

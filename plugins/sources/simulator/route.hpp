@@ -37,7 +37,8 @@ class RouteFollower {
   bool done() const { return done_; }
   // No progress along the route for `stall_timeout` seconds: something blocks it.
   bool stalled() const { return stalled_; }
-  double progress() const { return progress_; }
+  double progress() const { return progress_; }  // arc length (m) driven along the route
+  double length() const { return cumulative_.empty() ? 0.0 : cumulative_.back(); }
 
  private:
   Vec2 point_at(double s) const;  // arc length -> point

@@ -1,5 +1,6 @@
 // simulator: the simulated outdoor site as a source (see README.md).
 
+#include <algorithm>
 #include <memory>
 
 #include "route.hpp"
@@ -118,6 +119,17 @@ class Simulator : public SourceNode {
       sim_->flush(sink_);
       finished_ = true;
     }
+  }
+
+  // Along the route, or through the duration, whichever is further; an
+  // explorer's budget is the explorer's to tell.
+  std::optional<double> fraction_done() const override {
+    std::optional<double> f;
+    if (follower_ && follower_->length() > 0) f = follower_->progress() / follower_->length();
+    if (duration_us_ > 0) f = std::max(f.value_or(0.0), static_cast<double>(sim_->now_us()) / static_cast<double>(duration_us_));
+    if (finished_) f = 1.0;
+    if (f) f = std::min(1.0, *f);
+    return f;
   }
 
   void finish() override {

@@ -66,6 +66,9 @@ class RawlogReader {
   std::size_t records_read() const { return counts_.records; }
   std::size_t unsupported() const { return counts_.unsupported; }
   std::size_t untimed() const { return counts_.untimed; }
+  // How far through the file the reading is, in [0, 1] (by bytes of the
+  // file, so also for a compressed one); 1 at the end.
+  double fraction_read() const;
 
  private:
   struct Impl;
