@@ -171,10 +171,13 @@ TEST(Rawlog, ARecordThatKillsMrptsDeserialiserIsAnErrorAndTheRecordsBeforeItAreK
   if (wallslam::test::sena_rawlog().empty()) GTEST_SKIP() << "mrpt-common datasets not installed";
   TempDir dir("rawlog_killer");
   const auto r = read_until_error(sena_mutant(dir, 1000026, false));
-  EXPECT_NE(r.error.find("record 74 (byte 82066): corrupt rawlog record: MRPT's deserialiser died reading it (SIG"),
+  // The decoder says where it is before each record, and sends it at once,
+  // so the record named is the one that killed it (not the last one whose
+  // news happened to fill a pipe buffer).
+  EXPECT_NE(r.error.find("record 83 (byte 92987): corrupt rawlog record: MRPT's deserialiser died reading it (SIG"),
             std::string::npos)
       << r.error;
-  EXPECT_GE(r.observations, 70);
+  EXPECT_GE(r.observations, 80);
 }
 
 TEST(Rawlog, ALengthFieldAskingForGigabytesIsAnErrorNotAnExhaustedMachine) {

@@ -4,7 +4,8 @@
 // ends the reading with an error naming that record instead of ending the run.
 //
 // Frames, child to parent, in this machine's byte order:
-//   'R' byte offset, counts so far (before MRPT reads the record)
+//   'R' byte offset, bytes of the file read, counts so far (before MRPT
+//       reads the record)
 //   'O' kind, label, utime, record, frame, LCM-encoded message
 //   'E' where, problem (the decoder's InputError)
 //   'Z' counts (the end of the rawlog)
@@ -184,7 +185,11 @@ void quiet_crash_handlers() {
     decoder.on_record = [&](uint64_t offset) {
       out.put('R');
       out.put(offset);
+      out.put(decoder.file_bytes_read());
       out.put(decoder.counts());
+      // Sent before MRPT reads the record: if that kills the child, the
+      // reader knows the record, and has every observation before it.
+      out.flush();
     };
     RawlogObservation o;
     while (decoder.next(o)) put_observation(out, o);
@@ -226,6 +231,7 @@ struct RawlogReader::Impl {
   int fd = -1;
   std::unique_ptr<FrameReader> in;
   uint64_t offset = 0;  // of the record the decoder is on
+  uint64_t file_bytes_read = 0, file_size = 0;
   bool finished = false;
 
   void reap(int* status) {
@@ -268,10 +274,17 @@ RawlogReader::RawlogReader(const fs::path& file) : file_(file), impl_(std::make_
   close(fds[1]);
   impl_->child = child;
   impl_->fd = fds[0];
+  impl_->file_size = fs::file_size(file, ec);
   impl_->in = std::make_unique<FrameReader>(fds[0]);
 }
 
 RawlogReader::~RawlogReader() = default;
+
+double RawlogReader::fraction_read() const {
+  if (impl_->finished) return 1.0;
+  if (impl_->file_size == 0) return 0.0;
+  return std::min(1.0, static_cast<double>(impl_->file_bytes_read) / static_cast<double>(impl_->file_size));
+}
 
 void RawlogReader::fail_with_decoder_status() {
   if (impl_->child > 0) kill(impl_->child, SIGKILL);
@@ -290,7 +303,7 @@ bool RawlogReader::next(RawlogObservation& out) {
     char tag = 0;
     if (!in.get(tag)) fail_with_decoder_status();
     if (tag == 'R') {
-      if (!in.get(impl_->offset) || !in.get(counts_)) fail_with_decoder_status();
+      if (!in.get(impl_->offset) || !in.get(impl_->file_bytes_read) || !in.get(counts_)) fail_with_decoder_status();
     } else if (tag == 'O') {
       uint8_t kind = 0;
       uint64_t record = 0, frame = 0;
@@ -313,6 +326,7 @@ bool RawlogReader::next(RawlogObservation& out) {
       if (!in.get(counts_)) fail_with_decoder_status();
       impl_->reap(nullptr);
       impl_->finished = true;
+      impl_->file_bytes_read = impl_->file_size;
       return false;
     } else {
       fail_with_decoder_status();

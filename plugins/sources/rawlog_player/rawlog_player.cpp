@@ -1,6 +1,10 @@
 // rawlog_player: plays an MRPT rawlog onto the bus (see README.md).
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <string>
+#include <utility>
 
 #include "wallslam/clock.hpp"
 #include "wallslam/mrpt/rawlog.hpp"
@@ -56,6 +60,12 @@ class RawlogPlayer : public SourceNode {
     advance();
   }
 
+  std::optional<double> fraction_done() const override {
+    double f = reader_.fraction_read();
+    if (max_records_) f = std::max(f, static_cast<double>(reader_.records_read()) / static_cast<double>(max_records_));
+    return std::min(1.0, f);
+  }
+
   void finish() override {
     ctx_.metrics().count("records", static_cast<int64_t>(reader_.records_read()));
     ctx_.metrics().count("unsupported_objects", static_cast<int64_t>(reader_.unsupported()));
@@ -93,13 +103,22 @@ class RawlogPlayer : public SourceNode {
         next_.utime = kSimulationEpochUtime + seconds_to_utime(retime_ * static_cast<double>(next_.frame));
         std::visit([&](auto& m) { m.utime = next_.utime; }, next_.data);
       }
-      if (last_utime_ && next_.utime < last_utime_)
-        ctx_.metrics().fault("time_backwards", "timestamps go backwards at rawlog record " +
-                                                   std::to_string(next_.record));
-      last_utime_ = std::max(last_utime_, next_.utime);
+      check_time_order(next_);
       has_next_ = true;
       return;
     }
+  }
+
+  // Time going backwards within one sensor's stream is a fault. Across
+  // streams it is not: a scan is stamped when its sweep began and written
+  // after it ended, behind the IMU readings of the sweep.
+  void check_time_order(const mrpt_io::RawlogObservation& o) {
+    int64_t& last = last_utime_[{o.data.index(), o.label}];
+    if (last && o.utime < last)
+      ctx_.metrics().fault("time_backwards", "timestamps of '" + o.label + "' go backwards at rawlog record " +
+                                                 std::to_string(o.record) + " (by " +
+                                                 std::to_string((last - o.utime) / 1000) + " ms)");
+    last = std::max(last, o.utime);
   }
 
   void publish(mrpt_io::RawlogObservation& o) {
@@ -135,7 +154,7 @@ class RawlogPlayer : public SourceNode {
   std::size_t max_records_;
   mrpt_io::RawlogObservation next_;
   bool has_next_ = false;
-  int64_t last_utime_ = 0;
+  std::map<std::pair<std::size_t, std::string>, int64_t> last_utime_;  // per stream (kind, label)
   int32_t scans_ = 0, odometry_count_ = 0;
 };
 
