@@ -55,6 +55,7 @@ nodes:
     plugin: trajectory_plot
     params:
       file: trajectory.png
+      title: MRPT ICP-SLAM and the wall SLAM against the ground truth
       labels: [MRPT ICP-SLAM, wallslam cekf]
       world: ${WORLD|../worlds/mock_town.yaml}
     subscribes: { ground_truth: GROUND_TRUTH, pose_a: ICP_POSE, pose_b: POSE }

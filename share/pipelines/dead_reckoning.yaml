@@ -45,6 +45,7 @@ nodes:
     plugin: trajectory_plot
     params:
       file: dead_reckoning.png
+      title: Dead reckoning against the ground truth
       labels: [odometry only, odometry + inertial, inertial heading]
       world: ${WORLD|../worlds/mock_town.yaml}
     subscribes: { ground_truth: GROUND_TRUTH, pose_a: DR_ODOMETRY, pose_b: DR_FUSED, pose_c: DR_INERTIAL }

@@ -38,4 +38,5 @@ nodes:
     subscribes: { pose: POSE }
   - name: map
     plugin: map_writer
+    params: { title: Landmark map }
     subscribes: { map: MAP, pose: POSE }

@@ -49,6 +49,7 @@ nodes:
     plugin: trajectory_plot
     params:
       file: trajectory.png
+      title: Dead reckoning and SLAM against the ground truth
       labels: [dead reckoning, SLAM]
       world: ${WORLD|../worlds/mock_town.yaml}
     subscribes: { ground_truth: GROUND_TRUTH, pose_a: DR_POSE, pose_b: POSE }

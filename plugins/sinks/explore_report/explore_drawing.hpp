@@ -1,7 +1,7 @@
 #pragma once
 // explore.png: the region to explore, the survey walls, the map walls, the
-// true and estimated paths, and the explorer's decision points (green: all
-// choices followed, orange: some left open), start and end marked.
+// true and estimated paths, and the explorer's decision points (filled: all
+// choices followed, rings: some left open), start and end marked.
 
 #include <Eigen/Core>
 #include <string>
@@ -22,7 +22,7 @@ struct ExploreScene {
     int total = 0, open = 0;
   };
   std::vector<Decision> decisions;
-  std::string title;
+  std::string title, subtitle;
   double px_per_m = 4.0;
 };
 

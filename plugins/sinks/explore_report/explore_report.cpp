@@ -95,8 +95,10 @@ class ExploreReport : public Node {
         if (auto c = clip(w, scene.region)) scene.survey.push_back(*c);
 
     nlohmann::ordered_json j = measure(scene, !world.empty());
-    scene.title = state_->strategy + ": coverage " + format_percent(j["coverage_frac"]) + ", " +
-                  std::to_string(static_cast<int>(std::lround(j["path_length_m"].get<double>()))) + " m";
+    scene.title = "Exploration by " + state_->strategy + ": coverage " + format_percent(j["coverage_frac"]) + ", " +
+                  std::to_string(static_cast<int>(std::lround(j["path_length_m"].get<double>()))) + " m driven (ended: " +
+                  state_->status + ")";
+    scene.subtitle = ctx_.run_label();
     scene.px_per_m = ctx_.params().get_double("px_per_m");
     const Params& p = ctx_.params();
     if (!p.get_string("metrics_file").empty())

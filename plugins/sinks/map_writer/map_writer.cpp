@@ -30,6 +30,7 @@ class MapWriter : public Node {
     s.param("json_file", "map.json", "", "Map file (output folder; empty: none)");
     s.param("png_file", "map.png", "", "Picture (empty: none)");
     s.param("svg_file", "map.svg", "", "Vector picture (empty: none)");
+    s.param("title", "Wall map", "", "Title of the pictures (their subtitle names the run)");
     s.param("eval_file", "map_eval.json", "",
             "With `world` and `ground_truth`: the map against the survey, as `wallslam eval --map` (empty: none)");
     s.path("world", "", "World file whose survey walls to draw (optional)");
@@ -67,6 +68,8 @@ class MapWriter : public Node {
     const Params& p = ctx_.params();
     const map::MapFile as_written = map::map_from_message(*last_);
     MapScene scene;
+    scene.title = p.get_string("title");
+    scene.subtitle = ctx_.run_label();
     scene.covariance = p.get_bool("covariance");
     scene.px_per_m = p.get_double("px_per_m");
     const Pose2 t = p.get_string("align") == "first" ? geometry::first_pose_alignment(path_, truth_) : Pose2{};

@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -13,6 +14,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "wallslam/canvas/figure.hpp"
 #include "wallslam/geometry/tilt.hpp"
 #include "wallslam/io/atomic_file.hpp"
 #include "wallslam/registry.hpp"
@@ -118,31 +120,42 @@ class OctomapBuilder : public Node {
     return ok;
   }
 
-  // Top of the occupied cells in each column, coloured from low to high.
+  // Top of the occupied cells in each column, coloured from low to high
+  // (viridis: dark blue to yellow, readable without colour vision), with
+  // the colour bar of the heights in the bottom band.
   bool write_height_png(const std::string& file) const {
     double x0, y0, z0, x1, y1, z1;
     tree_.getMetricMin(x0, y0, z0);
     tree_.getMetricMax(x1, y1, z1);
-    const double k = std::min(ctx_.params().get_double("px_per_m"), 6000.0 / std::max(x1 - x0, y1 - y0));
-    const int w = std::max(1, static_cast<int>(std::ceil((x1 - x0) * k))), h = std::max(1, static_cast<int>(std::ceil((y1 - y0) * k)));
+    canvas::Figure f("OctoMap: top of the occupied cells", ctx_.run_label());
+    f.set_scale(ctx_.params().get_double("px_per_m"));
+    f.set_extent(x0 - 1, y0 - 1, x1 + 1, y1 + 1);
+    // Drawn at the figure's own scale, so that no cell is lost to resampling.
+    const double k = f.layout().scale;
+    const int w = std::clamp(static_cast<int>(std::ceil((x1 - x0) * k)), 1, 6000);
+    const int h = std::clamp(static_cast<int>(std::ceil((y1 - y0) * k)), 1, 6000);
     cv::Mat top(h, w, CV_32F, cv::Scalar(-1e9));
     for (auto it = tree_.begin_leafs(), end = tree_.end_leafs(); it != end; ++it) {
       if (!tree_.isNodeOccupied(*it)) continue;
-      const int c = std::clamp(static_cast<int>((it.getX() - x0) * k), 0, w - 1);
-      const int r = std::clamp(static_cast<int>((y1 - it.getY()) * k), 0, h - 1);
+      const int c = std::clamp(static_cast<int>((it.getX() - x0) / (x1 - x0) * w), 0, w - 1);
+      const int r = std::clamp(static_cast<int>((y1 - it.getY()) / (y1 - y0) * h), 0, h - 1);
       top.at<float>(r, c) = std::max(top.at<float>(r, c), static_cast<float>(it.getZ()));
     }
     cv::Mat scaled(h, w, CV_8U, cv::Scalar(0)), mask = top > -1e8;
     const double span = std::max(1e-6, z1 - z0);
     top.convertTo(scaled, CV_8U, 255.0 / span, -255.0 * z0 / span);
     cv::Mat color;
-    cv::applyColorMap(scaled, color, cv::COLORMAP_JET);
-    cv::Mat out(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
-    color.copyTo(out, mask);
-    char label[96];
-    std::snprintf(label, sizeof label, "height %.1f .. %.1f m (blue .. red)", z0, z1);
-    cv::putText(out, label, {8, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
-    return cv::imwrite(file, out);
+    cv::applyColorMap(scaled, color, cv::COLORMAP_VIRIDIS);
+    cv::Mat raster(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+    color.copyTo(raster, mask);
+    f.raster(raster, x0, y0, x1, y1);
+    f.colour_bar(z0, z1, "m high", [](double t) {
+      cv::Mat one(1, 1, CV_8U, cv::Scalar(std::clamp(t, 0.0, 1.0) * 255)), c;
+      cv::applyColorMap(one, c, cv::COLORMAP_VIRIDIS);
+      const cv::Vec3b v = c.at<cv::Vec3b>(0, 0);
+      return canvas::Colour{v[2], v[1], v[0]};
+    });
+    return f.write_png(file);
   }
 
   NodeContext& ctx_;

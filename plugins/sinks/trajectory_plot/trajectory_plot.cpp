@@ -1,12 +1,13 @@
 // trajectory_plot: up to four estimated paths and the ground truth in one
 // picture (see README.md).
 
+#include <algorithm>
 #include <array>
 #include <memory>
 
 #include "wallslam/geometry/stamped_pose2.hpp"
 #include "wallslam/io/atomic_file.hpp"
-#include "wallslam/canvas/canvas.hpp"
+#include "wallslam/canvas/figure.hpp"
 #include "wallslam/registry.hpp"
 #include "world.hpp"
 
@@ -22,6 +23,7 @@ class TrajectoryPlot : public Node {
     PluginSpec s("trajectory_plot", PluginKind::Sink,
                  "Draws up to four estimated paths over the ground truth (and the world's walls) into a PNG");
     s.param("file", "trajectories.png", "", "Picture to write (output folder)");
+    s.param("title", "Trajectories", "", "Title of the picture (its subtitle names the run)");
     s.param("labels", std::vector<std::string>{"a", "b", "c", "d"}, "", "Legend of pose_a .. pose_d");
     s.path("world", "", "World file whose buildings to draw (optional)");
     s.choice("align", "first", {"none", "first"},
@@ -50,41 +52,24 @@ class TrajectoryPlot : public Node {
     if (!p.get_string("world").empty()) world = std::make_unique<world::World>(world::load_world(p.get_string("world")));
     if (p.get_string("align") == "first")
       for (auto& path : paths_) align_first(path);
-    double xmin = 1e300, ymin = 1e300, xmax = -1e300, ymax = -1e300;
-    auto grow = [&](double x, double y) {
-      xmin = std::min(xmin, x);
-      ymin = std::min(ymin, y);
-      xmax = std::max(xmax, x);
-      ymax = std::max(ymax, y);
-    };
-    for (const auto& path : paths_)
-      for (const auto& s : path) grow(s.pose.x, s.pose.y);
-    for (const auto& s : truth_) grow(s.pose.x, s.pose.y);
-    if (world) {
-      grow(world->bounds.xmin, world->bounds.ymin);
-      grow(world->bounds.xmax, world->bounds.ymax);
-    }
-    if (xmin > xmax) return;  // nothing to draw
-    canvas::Canvas canvas(xmin - 5, ymin - 5, xmax + 5, ymax + 5, p.get_double("px_per_m"), 60);
+    if (truth_.empty() && std::all_of(paths_.begin(), paths_.end(), [](const auto& v) { return v.empty(); }))
+      return;  // nothing to draw
+    namespace st = canvas::style;
+    canvas::Figure f(p.get_string("title"), ctx_.run_label());
+    f.set_scale(p.get_double("px_per_m"));
     if (world)
-      for (const auto& b : world->buildings) canvas.polyline(b.footprint, {150, 150, 150}, 2, true);
-    draw(canvas, truth_, {0, 0, 0}, 2);
-    const cv::Scalar colors[kPaths] = {{40, 160, 40}, {40, 40, 220}, {220, 120, 20}, {180, 40, 180}};
+      for (const auto& b : world->buildings) f.polygon(b.footprint, st::kLightGrey, std::nullopt, "buildings");
+    f.polyline(geometry::positions(truth_), st::truth(), "ground truth");
+    // Paths that run on top of each other stay apart by width and dash: a
+    // broad pale one under a thin dark one, then dashed, then dotted.
+    const canvas::Stroke strokes[kPaths] = {{st::kSky, 4, canvas::Dash::Solid},
+                                            {st::kVermillion, 1.5, canvas::Dash::Solid},
+                                            {st::kBlue, 2, canvas::Dash::Dashed},
+                                            {st::kPurple, 2.5, canvas::Dash::Dotted}};
     const auto& labels = p.get_strings("labels");
-    int legend = 0;
-    auto legend_line = [&](const std::string& text, cv::Scalar color) {
-      const int y = 20 + 20 * legend++;
-      cv::line(canvas.image(), {10, y - 5}, {40, y - 5}, color, 3);
-      canvas.text(text, {48, y});
-    };
-    if (!truth_.empty()) legend_line("ground truth", {0, 0, 0});
-    for (int i = 0; i < kPaths; ++i) {
-      if (paths_[i].empty()) continue;
-      draw(canvas, paths_[i], colors[i], 2);
-      legend_line(i < int(labels.size()) ? labels[i] : "path", colors[i]);
-    }
-    canvas.scale_bar();
-    io::write_atomic(ctx_.output_dir() / p.get_string("file"), [&](const std::string& f) { return canvas.write(f); });
+    for (int i = 0; i < kPaths; ++i)
+      f.polyline(geometry::positions(paths_[i]), strokes[i], i < int(labels.size()) ? labels[i] : "path");
+    io::write_atomic(ctx_.output_dir() / p.get_string("file"), [&](const std::string& file) { return f.write_png(file); });
   }
 
  private:
@@ -93,11 +78,6 @@ class TrajectoryPlot : public Node {
   void align_first(std::vector<Stamped>& path) const {
     const Pose2 t = geometry::first_pose_alignment(path, truth_);
     for (auto& s : path) s.pose = t.compose(s.pose);
-  }
-
-  static void draw(canvas::Canvas& canvas, const std::vector<Stamped>& path, cv::Scalar color, int thickness) {
-    const std::vector<Eigen::Vector2d> pts = geometry::positions(path);
-    if (pts.size() > 1) canvas.polyline(pts, color, thickness);
   }
 
   NodeContext& ctx_;

@@ -1,11 +1,15 @@
 // wall_snapshots: a few scans drawn with the walls found in them
 // (see README.md).
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 
 #include "wallslam/io/atomic_file.hpp"
-#include "wallslam/canvas/canvas.hpp"
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "wallslam/canvas/figure.hpp"
 #include "wallslam/registry.hpp"
 
 namespace wallslam::sinks {
@@ -46,10 +50,14 @@ class WallSnapshots : public Node {
     const Params& p = ctx_.params();
     const int columns = static_cast<int>(std::min<long long>(p.get_int("columns"), static_cast<long long>(drawn_.size())));
     const int rows = static_cast<int>((drawn_.size() + columns - 1) / columns);
-    const int px = drawn_.front().cols;
-    cv::Mat sheet(rows * px, columns * px, CV_8UC3, cv::Scalar(255, 255, 255));
+    int pw = 0, ph = 0;  // panels differ in height when their legends do
+    for (const auto& d : drawn_) pw = std::max(pw, d.cols), ph = std::max(ph, d.rows);
+    const int head = 34;
+    cv::Mat sheet(head + rows * ph, columns * pw, CV_8UC3, cv::Scalar(255, 255, 255));
+    cv::putText(sheet, "Walls found in chosen scans: " + ctx_.run_label(), {12, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.6,
+                {0, 0, 0}, 2, cv::LINE_AA);
     for (std::size_t i = 0; i < drawn_.size(); ++i)
-      drawn_[i].copyTo(sheet(cv::Rect(int(i % columns) * px, int(i / columns) * px, px, px)));
+      drawn_[i].copyTo(sheet(cv::Rect(int(i % columns) * pw, head + int(i / columns) * ph, drawn_[i].cols, drawn_[i].rows)));
     io::write_atomic(ctx_.output_dir() / p.get_string("file"), [&](const std::string& f) { return cv::imwrite(f, sheet); });
     ctx_.metrics().count("panels", static_cast<int64_t>(drawn_.size()));
   }
@@ -65,35 +73,42 @@ class WallSnapshots : public Node {
       }
   }
 
+  // One panel: the scan in the laser's frame (forward up), its walls by
+  // origin (tracked, map, new; thick when the filter uses it), their real
+  // ends (ring: an end; bigger ring: a corner).
   cv::Mat draw(const msgs::laser_scan_t& scan, const msgs::wall_observations_t& w) const {
+    namespace st = canvas::style;
     const Params& p = ctx_.params();
     const double r = p.get_double("range");
-    const int px = static_cast<int>(p.get_int("panel_px"));
-    // Laser frame, x (forward) up the panel: draw (v, u) as (x, y) flipped.
-    canvas::Canvas c(-r, -r / 4, r, r * 7 / 4, (px - 20) / (2 * r), 10);
     auto at = [](double u, double v) { return Eigen::Vector2d(-v, u); };
-    cv::rectangle(c.image(), {0, 0}, {c.image().cols - 1, c.image().rows - 1}, {200, 200, 200});
+    canvas::Figure f("Scan " + std::to_string(scan.seq) + ": " + std::to_string(w.nwalls) + " walls");
+    f.set_extent(-r, -r / 4, r, r * 7 / 4);
+    f.set_scale(static_cast<double>(p.get_int("panel_px")) / (2 * r));
+    std::vector<Eigen::Vector2d> points;
     for (int i = 0; i < scan.nranges; ++i) {
       const float range = scan.ranges[static_cast<std::size_t>(i)];
       if (!std::isfinite(range) || range <= scan.range_min || range >= scan.range_max) continue;
       const double b = scan.angle_min + i * double(scan.angle_increment);
-      c.dot(at(range * std::cos(b), range * std::sin(b)), 0.05, {90, 90, 90}, 1);
+      points.push_back(at(range * std::cos(b), range * std::sin(b)));
     }
-    c.dot(at(0, 0), 0.2, {0, 0, 200}, 3);
-    const cv::Scalar colors[3] = {{40, 160, 40}, {200, 90, 20}, {40, 40, 220}};  // tracked, map, new
+    f.points(points, st::kGrey, "laser points");
+    f.marks({at(0, 0)}, {st::kBlack, 0.2, 4, false}, "laser");
+    const canvas::Colour colours[3] = {st::kGreen, st::kBlue, st::kVermillion};
+    const char* origins[3] = {"tracked", "map", "new"};
+    std::vector<Eigen::Vector2d> ends, corners;
     for (const auto& wall : w.walls) {
-      const cv::Scalar color = colors[std::clamp<int>(wall.origin, 0, 2)];
-      c.line(at(wall.x0, wall.y0), at(wall.x1, wall.y1), color, wall.is_new_wall || wall.map_id >= 0 ? 3 : 1);
-      for (int e = 0; e < 2; ++e) {
-        if (!wall.end_real[e]) continue;
-        const Eigen::Vector2d end = e == 0 ? at(wall.x0, wall.y0) : at(wall.x1, wall.y1);
-        cv::circle(c.image(), c.px(end), wall.end_kind[e] == msgs::wall_observation_t::END_CORNER ? 6 : 4,
-                   {0, 0, 0}, 2, cv::LINE_AA);
-      }
+      const int o = std::clamp<int>(wall.origin, 0, 2);
+      const bool used = wall.is_new_wall || wall.map_id >= 0;
+      f.segments({{at(wall.x0, wall.y0), at(wall.x1, wall.y1)}}, {colours[o], used ? 3.0 : 1.0, canvas::Dash::Solid},
+                 std::string(origins[o]) + (used ? " wall, used" : " wall"));
+      for (int e = 0; e < 2; ++e)
+        if (wall.end_real[e])
+          (wall.end_kind[e] == msgs::wall_observation_t::END_CORNER ? corners : ends)
+              .push_back(e == 0 ? at(wall.x0, wall.y0) : at(wall.x1, wall.y1));
     }
-    c.text("scan " + std::to_string(scan.seq) + ": " + std::to_string(w.nwalls) + " walls", {8, 20});
-    c.scale_bar();
-    return c.image();
+    f.marks(ends, {st::kBlack, 0, 4, true}, "real end");
+    f.marks(corners, {st::kBlack, 0, 7, true}, "corner");
+    return f.render();
   }
 
   NodeContext& ctx_;
