@@ -25,6 +25,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # tools the tests call
   gzip
+  # the HTML report opened in a real browser by its test (headless)
+  chromium
   # batches on a Dask cluster (scripts/dask_batch.py)
   python3-distributed
 )

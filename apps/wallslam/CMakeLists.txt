@@ -4,5 +4,5 @@
 # every method it runs comes in through the plugins a pipeline names.
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(wallslam ${APP_SOURCES})
-target_link_libraries(wallslam PRIVATE wallslam::core wallslam::mrpt wallslam::carmen wallslam::world CLI11::CLI11)
+target_link_libraries(wallslam PRIVATE wallslam::core wallslam::mrpt wallslam::carmen wallslam::world wallslam::canvas CLI11::CLI11)
 install(TARGETS wallslam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -23,6 +23,7 @@ CommandFn add_simulate_command(CLI::App& app);
 CommandFn add_eval_command(CLI::App& app);
 CommandFn add_batch_command(CLI::App& app);
 CommandFn add_import_carmen_command(CLI::App& app);
+CommandFn add_report_command(CLI::App& app);
 
 // Prints "wallslam: error: <one line>" to stderr.
 void print_error(const std::string& message);

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   add(add_eval_command);
   add(add_batch_command);
   add(add_import_carmen_command);
+  add(add_report_command);
 
   try {
     app.parse(argc, argv);

@@ -281,6 +281,7 @@ void write_metrics(const fs::path& file, const PipelinePlan& plan, const std::ve
   nlohmann::ordered_json j;
   j["pipeline"] = plan.config.file.filename().string();
   j["seed"] = plan.config.seed;
+  j["run"] = run_label(plan);
   j["source_steps"] = report.source_steps;
   j["sim_duration_s"] = utime_to_seconds(report.last_utime - report.first_utime);
   j["interrupted"] = report.interrupted;

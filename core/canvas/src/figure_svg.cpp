@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "wallslam/canvas/figure.hpp"
+#include "wallslam/strings.hpp"
 
 namespace wallslam::canvas {
 
@@ -30,31 +31,7 @@ std::string num(double v) {
   return buf;
 }
 
-std::string escaped(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
-
-std::string base64(const std::vector<uchar>& bytes) {
-  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const uint32_t n = (uint32_t(bytes[i]) << 16) | (i + 1 < bytes.size() ? uint32_t(bytes[i + 1]) << 8 : 0) |
-                       (i + 2 < bytes.size() ? uint32_t(bytes[i + 2]) : 0);
-    out += k[(n >> 18) & 63];
-    out += k[(n >> 12) & 63];
-    out += i + 1 < bytes.size() ? k[(n >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? k[n & 63] : '=';
-  }
-  return out;
-}
+std::string escaped(const std::string& s) { return core::xml_escaped(s); }
 
 std::string stroke_attrs(const Stroke& s) {
   std::string a = "fill=\"none\" stroke=\"" + rgb(s.colour) + "\" stroke-width=\"" + num(s.width_px) +
@@ -134,7 +111,7 @@ class SvgPainter {
         const cv::Point2d a = l_.px({it.box[0], it.box[3]}), b = l_.px({it.box[2], it.box[1]});
         out_ << "<image x=\"" << num(a.x) << "\" y=\"" << num(a.y) << "\" width=\"" << num(b.x - a.x) << "\" height=\""
              << num(b.y - a.y) << "\" preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" href=\"data:image/png;base64,"
-             << base64(png) << "\"/>\n";
+             << core::base64(std::string_view(reinterpret_cast<const char*>(png.data()), png.size())) << "\"/>\n";
         break;
       }
     }
@@ -184,6 +161,13 @@ void legend_sample(std::ostream& out, SvgPainter& p, const Figure::Item& s, cv::
 }  // namespace
 
 bool Figure::write_svg(const std::string& file) const {
+  std::ofstream f(file, std::ios::binary);
+  f << svg();
+  f.close();
+  return !f.fail();
+}
+
+std::string Figure::svg() const {
   const Layout l = layout();
   std::ostringstream out;
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << l.width << "\" height=\"" << l.height
@@ -224,10 +208,7 @@ bool Figure::write_svg(const std::string& file) const {
     p.text(hi, bx1 + 6, y + 11, 12);
   }
   out << "</svg>\n";
-  std::ofstream f(file, std::ios::binary);
-  f << out.str();
-  f.close();
-  return !f.fail();
+  return out.str();
 }
 
 }  // namespace wallslam::canvas

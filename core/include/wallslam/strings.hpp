@@ -26,4 +26,10 @@ std::string trim(std::string_view text);
 // quoted in an error) written as \xNN.
 std::string printable(std::string_view text);
 
+// Standard base64 (RFC 4648, padded): binary data inside a text file (an
+// image in an SVG or an HTML page).
+std::string base64(std::string_view bytes);
+// Text made safe for HTML and XML: & < > " escaped.
+std::string xml_escaped(std::string_view text);
+
 }  // namespace wallslam::core

@@ -91,6 +91,7 @@ class Figure {
   // False when the file cannot be written.
   bool write_png(const std::string& file) const;
   bool write_svg(const std::string& file) const;
+  std::string svg() const;
   // The PNG's pixels (BGR), for tests and for panels of a sheet.
   cv::Mat render() const;
 
