@@ -9,9 +9,11 @@ OUT="${OUT:-out/demo}"
 
 rm -rf "$OUT"
 "$BUILD/bin/wallslam" run share/pipelines/explore_lab.yaml --out "$OUT" --bench
+"$BUILD/bin/wallslam" report "$OUT"
 echo
 echo "exploration ($OUT/explore_metrics.json):"
 cat "$OUT/explore_metrics.json"
 echo
-echo "demo outputs in $OUT/ (explore.png: map, path, decision points, region; map.png: the wall map):"
+echo "demo outputs in $OUT/ (report.html: everything on one page, open it in a browser; explore.png: map, path,"
+echo "decision points, region; map.png: the wall map):"
 ls -1 "$OUT" | sed 's/^/  /'
