@@ -17,14 +17,14 @@ namespace fs = std::filesystem;
 namespace {
 
 // The figures whose spread over the runs a reader wants first: the
-// trajectory error, the map's coverage and corner error as written, the
+// trajectory error, the consistency of its covariance, the map's coverage and corner error as written, the
 // explored share, the faults and the time.
 bool is_main_figure(const std::string& column) {
   const auto ends_with = [&](const std::string& tail) {
     return column.size() >= tail.size() && column.compare(column.size() - tail.size(), tail.size(), tail) == 0;
   };
   if (column.rfind("nodes.", 0) == 0) return false;
-  return ends_with("ate_rmse_m") || column == "map_coverage_frac" || column == "map_corner_error_m" ||
+  return ends_with("ate_rmse_m") || ends_with("pose_anees") || column == "map_coverage_frac" || column == "map_corner_error_m" ||
          column == "coverage_frac" || column == "faults_total" || column == "wall_s";
 }
 

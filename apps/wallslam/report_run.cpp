@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <numeric>
 
 #include <nlohmann/json.hpp>
 
@@ -11,6 +12,7 @@
 #include "report_html.hpp"
 #include "wallslam/canvas/figure.hpp"
 #include "wallslam/error.hpp"
+#include "wallslam/eval/consistency.hpp"
 #include "wallslam/eval/trajectory.hpp"
 #include "wallslam/io/atomic_file.hpp"
 
@@ -61,6 +63,24 @@ std::string verdict(const ordered_json& m) {
   return html + HtmlPage::table({}, rows);
 }
 
+// The pose NEES of an estimate against the truth, as a moving mean of 50
+// samples (3, the pose's degrees of freedom, when its covariance is honest).
+std::string consistency_chart(const std::string& name, const std::vector<double>& nees) {
+  if (nees.size() < 50) return "";
+  std::vector<double> k, mean;
+  double sum = 0;
+  for (std::size_t i = 0; i < nees.size(); ++i) {
+    sum += nees[i];
+    if (i >= 50) sum -= nees[i - 50];
+    if (i >= 49) {
+      k.push_back(double(i));
+      mean.push_back(sum / 50);
+    }
+  }
+  return HtmlPage::svg_figure(line_chart_svg(k, mean, name + ": pose NEES, mean of 50 samples", "pose sample", "NEES"),
+                              name + ": consistency of its covariance (3 when honest)");
+}
+
 // Every estimate (*.tum but the truth) against ground_truth.tum: the
 // errors, the path over the truth (rigidly aligned), the error over time.
 std::string accuracy(const fs::path& dir) {
@@ -80,8 +100,13 @@ std::string accuracy(const fs::path& dir) {
     const auto ate = eval::absolute_error(pairs);
     const auto rpe = eval::relative_error(pairs);
     const std::string name = file.stem().string();
+    const fs::path cov = dir / (name + "_cov.csv");
+    const std::vector<double> nees =
+        fs::exists(cov) ? eval::pose_nees(eval::read_pose_covariances(cov), truth, 0.05) : std::vector<double>{};
+    const double anees = nees.empty() ? NAN : std::accumulate(nees.begin(), nees.end(), 0.0) / double(nees.size());
     rows.push_back({name, std::to_string(ate.poses), fixed(ate.rmse), fixed(ate.mean), fixed(ate.max),
-                    fixed(ate.final_position_error), fixed(rpe.trans_per_m, 4), fixed(rpe.rot_deg_per_m, 4)});
+                    fixed(ate.final_position_error), fixed(rpe.trans_per_m, 4), fixed(rpe.rot_deg_per_m, 4),
+                    nees.empty() ? "" : fixed(anees, 2)});
     std::vector<Eigen::Vector2d> est, gt;
     std::vector<double> t, error;
     for (const auto& p : pairs) {
@@ -96,11 +121,11 @@ std::string accuracy(const fs::path& dir) {
     plots += "<div class=\"plots\">" + HtmlPage::svg_figure(f.svg(), name + ": path against the truth") +
              HtmlPage::svg_figure(line_chart_svg(t, error, name + ": position error", "time (s)", "error (m)"),
                                   name + ": error over time") +
-             "</div>\n";
+             consistency_chart(name, nees) + "</div>\n";
   }
   if (rows.empty()) return "";
   return HtmlPage::table({"estimate", "poses", "ATE RMSE (m)", "mean (m)", "max (m)", "final (m)", "RPE (m/m)",
-                          "RPE (deg/m)"},
+                          "RPE (deg/m)", "pose ANEES (3 if honest)"},
                          rows, "accuracy") +
          plots;
 }

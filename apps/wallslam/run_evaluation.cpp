@@ -1,10 +1,12 @@
 #include "run_evaluation.hpp"
 
 #include <fstream>
+#include <numeric>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "wallslam/eval/consistency.hpp"
 #include "wallslam/eval/trajectory.hpp"
 #include "wallslam/io/tum.hpp"
 
@@ -83,6 +85,14 @@ std::map<std::string, std::string> summarize_run(const fs::path& dir, const std:
       row[prefix + "final_heading_error_deg"] = number(ate.final_heading_error * 180 / geometry::kPi);
       row[prefix + "rpe_trans_per_m"] = number(rpe.trans_per_m);
       row[prefix + "rpe_rot_deg_per_m"] = number(rpe.rot_deg_per_m);
+      // The filter's own covariance against its error: ~3 (the pose's
+      // degrees of freedom) when it is honest, above when overconfident.
+      const fs::path cov = dir / (fs::path(f).stem().string() + "_cov.csv");
+      if (fs::exists(cov)) {
+        const auto nees = eval::pose_nees(eval::read_pose_covariances(cov), core::io::read_tum(gt), 0.05);
+        if (!nees.empty())
+          row[prefix + "pose_anees"] = number(std::accumulate(nees.begin(), nees.end(), 0.0) / double(nees.size()));
+      }
     } catch (const std::exception& e) {
       row[prefix + "eval_error"] = e.what();
     }

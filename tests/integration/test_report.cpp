@@ -76,6 +76,10 @@ TEST(Report, ARunsPageRendersInABrowserWithItsTablesPlotsAndPictures) {
   EXPECT_TRUE(std::regex_search(b.dom, std::regex("<td>slam</td><td class=\"num\">\\d+</td><td class=\"num\">0\\.\\d+")));
   EXPECT_GE(count_of(b.dom, "class=\"plot\""), 2);  // error over time, per estimate
   EXPECT_NE(b.dom.find("slam against the ground truth"), std::string::npos);
+  // The filter's covariance against its error (slam_cov.csv): its ANEES
+  // in the table and its NEES over the run.
+  EXPECT_NE(b.dom.find("pose ANEES"), std::string::npos);
+  EXPECT_NE(b.dom.find("slam: pose NEES, mean of 50 samples"), std::string::npos);
   // Every picture of the run, embedded.
   int pngs = 0;
   for (const auto& f : list_files(dir / "run")) pngs += f.size() > 4 && f.substr(f.size() - 4) == ".png";
@@ -110,6 +114,7 @@ TEST(Report, ABatchsPageSortsItsTableAndLinksEveryRunsPage) {
   // Distributions of the main figures.
   EXPECT_NE(b.dom.find("id=\"distributions\""), std::string::npos);
   EXPECT_NE(b.dom.find("ate_rmse_m over 3 runs"), std::string::npos) << b.dom.substr(0, 3000);
+  EXPECT_NE(b.dom.find("pose_anees over 3 runs"), std::string::npos);
 }
 
 TEST(Report, AFolderThatIsNeitherARunNorABatchIsAOneLineError) {
