@@ -20,6 +20,13 @@ struct PluginsArgs {
   bool paths = false;
 };
 
+// "[0, 1]", "[>= 0]", "" (no bound): the valid values of a number.
+std::string range_text(const core::ParamSpec& prm) {
+  if (!prm.min && !prm.max) return "";
+  if (prm.min && prm.max) return "[" + core::format_value(*prm.min) + ", " + core::format_value(*prm.max) + "]";
+  return prm.min ? "[>= " + core::format_value(*prm.min) + "]" : "[<= " + core::format_value(*prm.max) + "]";
+}
+
 void print_text(const core::RegisteredPlugin& p) {
   const auto& s = p.spec;
   std::cout << s.name << "  [" << core::to_string(s.kind) << "]  " << s.summary << "\n";
@@ -28,7 +35,8 @@ void print_text(const core::RegisteredPlugin& p) {
     if (!prm.choices.empty()) type = core::join(prm.choices, "|");
     std::cout << "    " << std::left << std::setw(28) << prm.name << " " << std::setw(14) << type
               << " = " << std::setw(12) << core::format_value(prm.default_value)
-              << (prm.unit.empty() ? "" : " [" + prm.unit + "]") << "  " << prm.doc << "\n";
+              << (prm.unit.empty() ? "" : " [" + prm.unit + "]") << "  " << prm.doc
+              << (range_text(prm).empty() ? "" : " " + range_text(prm)) << "\n";
   }
   for (const auto& port : s.subscribes)
     std::cout << "    in   " << std::setw(22) << port.name << " " << std::setw(24) << port.type_name
@@ -52,6 +60,8 @@ nlohmann::ordered_json to_json(const core::RegisteredPlugin& p) {
     q["unit"] = prm.unit;
     q["doc"] = prm.doc;
     if (!prm.choices.empty()) q["choices"] = prm.choices;
+    if (prm.min) q["min"] = *prm.min;
+    if (prm.max) q["max"] = *prm.max;
     j["params"].push_back(q);
   }
   for (const auto* list : {&p.spec.subscribes, &p.spec.publishes}) {

@@ -48,6 +48,8 @@ std::string format_value(const ParamValue& value) {
 
 static void check_range(const ParamSpec& spec, double v, const ConfigNode& node,
                         const std::string& key_path) {
+  if (!std::isfinite(v))
+    throw InputError(node.location(), key_path + ": " + format_double(v) + " is not a finite number");
   if ((spec.min && v < *spec.min) || (spec.max && v > *spec.max)) {
     std::string bounds;
     if (spec.min && spec.max)

@@ -7,8 +7,8 @@
 namespace wallslam::explore {
 
 void EdgeTravel::add_params(core::PluginSpec& s) {
-  s.param("gap_length", 4.0, "m", "Opening beside the robot that stops it for a decision").min(0.5);
-  s.param("side_range", 6.0, "m", "Returns this far to a side count for that side's blockage").min(0.5);
+  s.param("gap_length", 4.0, "m", "Opening beside the robot that stops it for a decision").range(0.5, 100);
+  s.param("side_range", 6.0, "m", "Returns this far to a side count for that side's blockage").range(0.5, 100);
 }
 
 GapOptions EdgeTravel::gap_options(const core::Params& p) {

@@ -18,11 +18,11 @@ class FrontierExplorer : public Strategy {
                        "Frontier exploration: an occupancy grid from the scans, frontiers between known-free and "
                        "unknown space, the nearest (or best-gain) one first; then drives home");
     ExploreNode::add_common_interface(s);
-    s.param("min_frontier", 8, "cells", "Smaller frontiers are ignored").min(1);
+    s.param("min_frontier", 8, "cells", "Smaller frontiers are ignored").range(1, 1e6);
     s.choice("selection", "nearest", {"nearest", "gain"},
              "nearest: the closest frontier; gain: the largest per metre of travel");
-    s.param("replan_period", 2.0, "s", "How often the frontiers are searched again while driving").min(0.2);
-    s.param("lookahead", 3.0, "m", "The point this far along the path is the avoidance's goal").min(0.5);
+    s.param("replan_period", 2.0, "s", "How often the frontiers are searched again while driving").range(0.2, 3600);
+    s.param("lookahead", 3.0, "m", "The point this far along the path is the avoidance's goal").range(0.5, 100);
     return s;
   }
 

@@ -16,8 +16,8 @@ class GraphExplorer : public Strategy {
                        "per node; plans through the graph to the nearest open choice, then drives home");
     ExploreNode::add_common_interface(s);
     EdgeTravel::add_params(s);
-    s.param("merge_radius", 4.0, "m", "A decision this close to a known node is that node").min(0.5);
-    s.param("known_radius", 6.0, "m", "A choice ending this close to a known node leads somewhere known").min(0);
+    s.param("merge_radius", 4.0, "m", "A decision this close to a known node is that node").range(0.5, 100);
+    s.param("known_radius", 6.0, "m", "A choice ending this close to a known node leads somewhere known").range(0, 100);
     return s;
   }
 

@@ -16,15 +16,16 @@ class WallEndpoints : public Node {
   static PluginSpec spec() {
     PluginSpec s("wall_endpoints", PluginKind::Feature,
                  "Decides which wall ends are real (corners, free ends with a depth jump) and gives their bearings");
-    s.param("depth_jump", 0.5, "m", "A beam past the end this much behind the wall's line makes it a free end").min(0.01);
-    s.param("corner_distance", 0.4, "m", "Two walls' ends this close to their lines' intersection make a corner").min(0.01);
+    s.param("depth_jump", 0.5, "m", "A beam past the end this much behind the wall's line makes it a free end").range(0.01, 100);
+    s.param("corner_distance", 0.4, "m", "Two walls' ends this close to their lines' intersection make a corner").range(0.01, 100);
     s.param("corner_min_angle_deg", 30.0, "deg", "Smallest angle between two walls at a corner").range(1, 90);
     s.param("max_incidence_deg", 75.0, "deg", "Ends seen more obliquely than this are not trusted").range(10, 90);
     s.param("max_range_fraction", 0.9, "", "Ends beyond this fraction of the laser's range are not trusted").range(0.1, 1);
-    s.param("skip_invalid", 2, "beams", "Invalid beams skipped past an end").min(0);
-    s.param("bearing_noise_deg", 0.15, "deg", "1-sigma floor of an end's bearing").min(0);
+    s.param("skip_invalid", 2, "beams", "Invalid beams skipped past an end").range(0, 1000);
+    s.param("bearing_noise_deg", 0.15, "deg", "1-sigma floor of an end's bearing").range(0, 45);
     s.param("max_end_height", 2.0, "m",
-            "Free ends are trusted only where the beam meets the wall between the robot's ground and this height above the laser");
+            "Free ends are trusted only where the beam meets the wall between the robot's ground and this height above the laser")
+        .range(0, 100);
     s.subscribes_port<msgs::laser_scan_t>("scan", "Laser scans");
     s.subscribes_port<msgs::wall_observations_t>("walls_in", "Walls found in each scan");
     s.publishes_port<msgs::wall_observations_t>("walls", "The same walls with their endpoints");

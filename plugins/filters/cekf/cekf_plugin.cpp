@@ -23,12 +23,12 @@ const core::ParamTable<CekfNodeOptions>& cekf_params() {
       core::ParamTable<C>()
           .add("visible_map_max_walls", &C::visible_map_max_walls, "walls",
                "Begin a new visible map when it holds this many walls' points")
-          .min(1)
+          .range(1, 1e5)
           .add("max_chain_depth", &C::max_chain_depth, "maps", "Local maps below the visible map before a global update")
-          .min(1)
+          .range(1, 1000)
           .add("global_update_period", &C::global_update_period, "s",
                "Also do a global update this often (0: never on a timer)")
-          .min(0);
+          .range(0, 1e6);
   return table;
 }
 

@@ -13,66 +13,66 @@ const core::ParamTable<WallSlamOptions>& wall_slam_params() {
                   "paper (scan-fit plus pose variance, pose correlation only), large_variance (consistent, forgets "
                   "the first view)")
           .add("large_variance", &O::large_variance, "m^2", "Variance of new points for init_method=large_variance")
-          .min(1e-6)
+          .range(1e-6, 1e6)
           .add("gate_chi2", &O::gate_chi2, "", "Walls: Mahalanobis gate (2 dof; 13.8 = 99.9 %)")
-          .min(0.1)
+          .range(0.1, 1000)
           .add("endpoint_gate_chi2", &O::bearing_gate_chi2, "", "Endpoint bearings: Mahalanobis gate (1 dof)")
-          .min(0.1)
+          .range(0.1, 1000)
           .add("rho_noise_floor", &O::rho_noise_floor, "m", "Added (as a sigma) to each observed wall distance")
-          .min(0)
+          .range(0, 10)
           .add("alpha_noise_floor_deg", &O::alpha_noise_floor_deg, "deg",
                "Added (as a sigma) to each observed wall angle and end bearing")
-          .min(0)
+          .range(0, 45)
           .add("unseen_end_sigma", &O::unseen_end_sigma, "m",
                "Sigma along the wall of a new wall's ends that were not seen as real")
-          .min(0.01)
+          .range(0.01, 100)
           .add("use_endpoints", &O::use_endpoints, "", "Update with the bearings of real wall ends")
           .add("extend_walls", &O::extend_walls, "", "Move a wall's open ends out to what was seen of it")
           .add("min_new_wall_length", &O::min_new_wall_length, "m", "Shortest new wall added to the map")
-          .min(0)
+          .range(0, 100)
           .add("corner_reuse_distance", &O::corner_reuse_distance, "m",
                "A new wall's corner joins an existing endpoint this close")
-          .min(0)
+          .range(0, 10)
           .add("association_overlap", &O::association_overlap, "m",
                "An observed extent may lie this far beyond a map wall's ends")
-          .min(0)
+          .range(0, 50)
           .add("max_innovation_m", &O::max_innovation_m, "m",
                "A wall observed further than this from its prediction is no match, whatever the covariance")
-          .min(0.01)
+          .range(0.01, 100)
           .add("max_innovation_deg", &O::max_innovation_deg, "deg",
                "A wall observed at an angle further than this from its prediction is no match")
-          .min(0.1)
+          .range(0.1, 180)
           .add("skip_ambiguous", &O::skip_ambiguous, "",
                "An observation with two map walls inside the gate (nearest-neighbour search) is not used")
           .add("joint_compatibility", &O::joint_compatibility, "",
                "A scan's associations must be jointly compatible; the worst is dropped until they are")
           .add("relocalise_sigma", &O::relocalise_sigma, "m",
                "Above this position sigma a scan's associations count only if two walls at an angle pin the pose")
-          .min(0)
+          .range(0, 1000)
           .add("relocalise_min_angle_deg", &O::relocalise_min_angle_deg, "deg",
                "The angle between the two walls that pin an uncertain pose")
           .range(0, 90)
           .add("prior_range", &O::prior_range, "m", "Map walls within this distance go into the prior")
-          .min(0)
+          .range(0, 1000)
           .add("lost_sigma", &O::lost_sigma, "m", "Position sigma beyond which the pose is reported lost")
-          .min(0)
+          .range(0, 1e4)
           .add("right_angle_tolerance_deg", &O::right_angle_tolerance_deg, "deg",
                "A new wall this close to parallel or perpendicular to the map's first long wall is measured as "
                "exactly that, once (0: off)")
           .range(0, 45)
           .add("right_angle_sigma_deg", &O::right_angle_sigma_deg, "deg", "Sigma of that right-angle measurement")
-          .min(0.01)
+          .range(0.01, 45)
           .add("right_angle_min_length", &O::right_angle_min_length, "m",
                "Walls shorter than this are neither the axis nor squared to it")
-          .min(0)
+          .range(0, 1000)
           .add("right_angle_observations", &O::right_angle_observations, "",
                "Walls seen but not in the map measure the heading against the axis wall too, once per tracked line")
           .add("landmark_gate_chi2", &O::landmark_gate_chi2, "", "Landmarks without an id: Mahalanobis gate (2 dof)")
-          .min(0.1)
+          .range(0.1, 1000)
           .add("landmark_range_floor", &O::landmark_range_floor, "m", "Smallest landmark range sigma")
-          .min(0)
+          .range(0, 100)
           .add("landmark_bearing_floor_deg", &O::landmark_bearing_floor_deg, "deg", "Smallest landmark bearing sigma")
-          .min(0);
+          .range(0, 90);
   return table;
 }
 
@@ -83,10 +83,10 @@ const core::ParamTable<HeadingBiasOptions>& heading_bias_params() {
           .add("heading_bias_time_constant", &H::time_constant, "s",
                "Learn the dead reckoning's heading-rate bias from the map's heading corrections over about this "
                "long, and take it off each motion (0: off)")
-          .min(0)
+          .range(0, 1e5)
           .add("heading_bias_max_deg_s", &H::max_rate_deg_s, "deg/s",
                "Largest heading-rate bias learned (and per-scan correction used)")
-          .min(1e-6);
+          .range(1e-6, 10);
   return table;
 }
 
@@ -96,13 +96,15 @@ const core::ParamTable<SlamNodeOptions>& slam_node_params() {
       core::ParamTable<N>()
           .add("initial_pose", &N::initial_pose, "m, m, rad", "Pose at the first scan")
           .size(3)
+          .range(-1e7, 1e7)
           .add("initial_sigma", &N::initial_sigma, "m, m, deg",
                "Sigma of the initial pose (0: the map frame is the start pose)")
           .size(3)
+          .range(0, 1e4)
           .add("trace_file", &N::trace_file, "",
                "If set, every measurement update as CSV (t,kind,feature,nu0,nu1,nis,accepted; output folder)")
           .add("map_every", &N::map_every, "scans", "Publish the map every this many scans (0: only at the end)")
-          .min(0);
+          .range(0, 1e6);
   return table;
 }
 

@@ -11,6 +11,9 @@ double turn_coefficient(const HeadingNoise& n, double radius) {
   if (radius <= n.radius_sharp) return n.turn_sharp;
   if (radius >= n.radius_straight) return n.turn_straight;
   const double u = std::log(radius / n.radius_sharp) / std::log(n.radius_straight / n.radius_sharp);
+  // In log space (the coefficients span decades); linearly where one is 0
+  // (a log that says its turns are exact).
+  if (n.turn_sharp <= 0 || n.turn_straight <= 0) return (1 - u) * n.turn_sharp + u * n.turn_straight;
   return std::exp((1 - u) * std::log(n.turn_sharp) + u * std::log(n.turn_straight));
 }
 

@@ -11,10 +11,10 @@ const core::ParamTable<ScanMatcherOptions>& matcher_params() {
                "Refine only motions whose turn is the odometry's alone (no IMU, or an IMU outage): a gyro's turn is "
                "better than a scan match's")
           .add("max_range", &O::max_range, "m", "Points further away are not matched (their bearing error grows with range)")
-          .min(0.5)
+          .range(0.5, 1000)
           .add("gate_chi2", &O::gate_chi2, "",
                "A match further than this (chi-square, 3 dof; 16.3 = 99.9 %) from the dead-reckoned motion is refused")
-          .min(0);
+          .range(0, 1e6);
   return table;
 }
 
@@ -23,24 +23,24 @@ const core::ParamTable<IcpOptions>& icp_params() {
   static const auto table =
       core::ParamTable<O>()
           .add("max_distance", &O::max_distance, "m", "Correspondence distance of the first iterations")
-          .min(0.01)
+          .range(0.01, 100)
           .add("min_distance", &O::min_distance, "m", "Correspondence distance the match shrinks to")
-          .min(0.005)
+          .range(0.005, 100)
           .add("max_iterations", &O::max_iterations, "", "Gauss-Newton iterations at most")
           .range(1, 1000)
           .add("point_sigma", &O::point_sigma, "m", "A point's distance from its line (noise)")
-          .min(1e-4)
+          .range(1e-4, 10)
           .add("effective_points", &O::effective_points, "",
                "The scans count as at most this many independent points (neighbouring residuals are correlated)")
-          .min(1)
+          .range(1, 1e6)
           .add("normal_neighbours", &O::normal_neighbours, "", "Neighbours on each side (beam order) that fix a point's line")
           .range(1, 50)
           .add("normal_radius", &O::normal_radius, "m", "How far apart consecutive points of one line may lie")
-          .min(0.01)
+          .range(0.01, 100)
           .add("normal_radius_per_m", &O::normal_radius_per_m, "m/m", "...plus this much per metre of range")
-          .min(0)
+          .range(0, 10)
           .add("max_line_residual", &O::max_line_residual, "m", "How straight those neighbours must be")
-          .min(1e-4)
+          .range(1e-4, 10)
           .add("min_matches", &O::min_matches, "", "Fewer matched points: the motion stays dead reckoning")
           .range(3, 1000000)
           .add("min_match_fraction", &O::min_match_fraction, "", "Matched share of the points, or dead reckoning")

@@ -53,7 +53,7 @@ class ExploreReport : public Node {
     s.path("world", "", "World file: its survey walls measure the coverage (optional: no coverage without)");
     s.param("metrics_file", "explore_metrics.json", "", "Metrics file (output folder; empty: none)");
     s.param("png_file", "explore.png", "", "Picture (empty: none)");
-    s.param("coverage_distance", 0.3, "m", "A survey wall is mapped where a map wall lies this close").min(0.01);
+    s.param("coverage_distance", 0.3, "m", "A survey wall is mapped where a map wall lies this close").range(0.01, 100);
     s.param("px_per_m", 4.0, "px/m", "Scale of the picture").range(0.1, 100);
     s.subscribes_port<msgs::explorer_state_t>("state", "The explorer's state (region, decision points, status)");
     s.subscribes_port<msgs::pose_t>("pose", "Estimated poses");

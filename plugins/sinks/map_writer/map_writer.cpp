@@ -38,7 +38,7 @@ class MapWriter : public Node {
              "first: move the map and path so that the first pose is the ground truth's at that time");
     s.param("covariance", false, "", "Draw 2-sigma ellipses of the map points");
     s.param("px_per_m", 4.0, "px/m", "Scale of the PNG and SVG").range(0.1, 100);
-    s.param("scan_every", 2, "scans", "With `scan` wired: draw the points of every n-th scan at its estimated pose").min(1);
+    s.param("scan_every", 2, "scans", "With `scan` wired: draw the points of every n-th scan at its estimated pose").range(1, 1e6);
     s.subscribes_port<msgs::map_t>("map", "The filter's map (the last one received is written)");
     s.subscribes_port<msgs::pose_t>("pose", "Estimated poses", false);
     s.subscribes_port<msgs::ground_truth_t>("ground_truth", "True poses", false);

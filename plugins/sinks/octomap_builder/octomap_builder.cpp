@@ -32,8 +32,8 @@ class OctomapBuilder : public Node {
     s.param("bt_file", "octomap.bt", "", "OcTree file, OctoMap's binary format (empty: none)");
     s.param("png_file", "octomap_height.png", "", "Height picture: the top of the occupied cells per column (empty: none)");
     s.param("resolution", 0.2, "m", "Leaf size of the tree").range(0.02, 5);
-    s.param("max_range", 30.0, "m", "Beams are inserted up to this range (longer ones clear space only that far)").min(1);
-    s.param("scan_every", 1, "scans", "Insert every n-th scan").min(1);
+    s.param("max_range", 30.0, "m", "Beams are inserted up to this range (longer ones clear space only that far)").range(1, 1000);
+    s.param("scan_every", 1, "scans", "Insert every n-th scan").range(1, 1e6);
     s.param("px_per_m", 4.0, "px/m", "Scale of the height picture").range(0.1, 100);
     s.subscribes_port<msgs::laser_scan_t>("scan", "Laser scans");
     s.subscribes_port<msgs::pose_t>("pose", "Estimated poses (x, y, heading; pitch and roll from the inertial unit)");

@@ -29,7 +29,7 @@ class SceneWriter : public Node {
                  "estimated (and true) path, and laser points");
     s.param("file", "map.3Dscene", "", "Scene file (output folder)");
     s.param("wall_height", 3.0, "m", "Height the walls are drawn with").range(0.1, 50);
-    s.param("scan_every", 5, "scans", "With `scan` wired: the points of every n-th scan at its estimated pose").min(1);
+    s.param("scan_every", 5, "scans", "With `scan` wired: the points of every n-th scan at its estimated pose").range(1, 1e6);
     s.subscribes_port<msgs::map_t>("map", "The filter's map (the last one received is written)");
     s.subscribes_port<msgs::pose_t>("pose", "Estimated poses", false);
     s.subscribes_port<msgs::ground_truth_t>("ground_truth", "True poses", false);

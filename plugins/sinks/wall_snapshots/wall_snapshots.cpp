@@ -22,11 +22,11 @@ class WallSnapshots : public Node {
     PluginSpec s("wall_snapshots", PluginKind::Sink,
                  "Draws chosen scans (raw points) with the walls and endpoints found in them, panels in one PNG");
     s.param("file", "wall_snapshots.png", "", "Picture to write (output folder)");
-    s.param("every", 40, "scans", "Draw every n-th scan that has walls").min(1);
-    s.param("first", 0, "", "Skip scans before this sequence number").min(0);
+    s.param("every", 40, "scans", "Draw every n-th scan that has walls").range(1, 1e6);
+    s.param("first", 0, "", "Skip scans before this sequence number").range(0, 1e9);
     s.param("panels", 6, "", "How many scans to draw").range(1, 24);
     s.param("columns", 3, "", "Panels per row").range(1, 8);
-    s.param("range", 20.0, "m", "Extent drawn around the laser").min(1);
+    s.param("range", 20.0, "m", "Extent drawn around the laser").range(1, 1000);
     s.param("panel_px", 420, "px", "Size of one panel").range(100, 2000);
     s.subscribes_port<msgs::laser_scan_t>("scan", "Laser scans");
     s.subscribes_port<msgs::wall_observations_t>("walls", "Walls found in each scan");

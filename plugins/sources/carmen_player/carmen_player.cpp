@@ -30,11 +30,11 @@ const ParamTable<CarmenPlayerOptions>& carmen_player_params() {
           .add("odometry_noise", &O::odometry_noise, "",
                "none, standard, or d=..,l=..,theta=..,theta_per_m=.. (as import-carmen --odometry-noise)")
           .add("noise_seed", &O::noise_seed, "", "Seed of the odometry noise (as import-carmen --seed)")
-          .min(0)
+          .range(0, 4294967295)
           .add("rate", &O::rate, "Hz", "If > 0: times from record order at this many scans per second")
-          .min(0)
+          .range(0, 1e4)
           .add("max_range", &O::max_range, "m", "If > 0: the max range of every laser, over what the log says")
-          .min(0);
+          .range(0, 1000);
   return table;
 }
 

@@ -21,7 +21,7 @@ class LcmLogPlayer : public SourceNode {
                  "Replays an LCM log (from `wallslam run --record` or lcm-logger): each wired port "
                  "replays the log channel of the same name");
     s.path("file", "", "LCM event log to replay");
-    s.param("max_events", 0, "", "Stop after this many events of the wired channels (0: all)").min(0);
+    s.param("max_events", 0, "", "Stop after this many events of the wired channels (0: all)").range(0, 1e15);
     s.publishes_port<msgs::laser_scan_t>("scan", "Laser scans");
     s.publishes_port<msgs::odometry_t>("odometry", "Odometry");
     s.publishes_port<msgs::imu_t>("imu", "Inertial readings");

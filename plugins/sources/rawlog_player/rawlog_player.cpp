@@ -27,8 +27,8 @@ class RawlogPlayer : public SourceNode {
     s.param("retime_period", 0.0, "s",
             "If > 0, ignore the file's clock: record k is stamped k * period after the first "
             "(for rawlogs with broken or compressed timestamps)")
-        .min(0);
-    s.param("max_records", 0, "", "Stop after this many rawlog records (0: all)").min(0);
+        .range(0, 3600);
+    s.param("max_records", 0, "", "Stop after this many rawlog records (0: all)").range(0, 1e15);
     s.publishes_port<msgs::laser_scan_t>("scan", "2-D laser scans");
     s.publishes_port<msgs::odometry_t>("odometry", "Wheel odometry (integrated from actions in the actions/sensory-frames format)");
     s.publishes_port<msgs::imu_t>("imu", "Inertial readings");

@@ -21,14 +21,15 @@ class Simulator : public SourceNode {
                  "sonar and ground truth; follows a route or velocity commands");
     s.path("world", "", "World file (share/worlds/*.yaml)");
     s.path("route", "", "Route to follow (share/worlds/*_route.yaml); empty: drive by cmd_vel");
-    s.param("duration", 0.0, "s", "Stop after this much simulated time (0: when the route or the explorer ends)").min(0);
+    s.param("duration", 0.0, "s", "Stop after this much simulated time (0: when the route or the explorer ends)").range(0, 1e7);
     s.param("world_png", "", "", "If set, write a top-down picture of the world (and route) to this file in the output folder");
-    s.param("cmd_timeout", 0.5, "s", "Stop the base when no velocity command came for this long").min(0.01);
+    s.param("cmd_timeout", 0.5, "s", "Stop the base when no velocity command came for this long").range(0.01, 3600);
     s.param("laser_dropout", 0.0, "", "Fault: probability a scan is lost").range(0, 1);
     s.param("laser_nan", 0.0, "", "Fault: probability a beam reads NaN").range(0, 1);
     s.param("laser_inf", 0.0, "", "Fault: probability a beam reads +inf").range(0, 1);
-    s.param("imu_outages", std::vector<double>{}, "s", "Fault: IMU silent over [t0, t1, t0, t1, ...] (sim time)");
-    s.param("stamp_jitter", 0.0, "s", "Fault: 1-sigma noise on every timestamp").min(0);
+    s.param("imu_outages", std::vector<double>{}, "s", "Fault: IMU silent over [t0, t1, t0, t1, ...] (sim time)")
+        .range(0, 1e7);
+    s.param("stamp_jitter", 0.0, "s", "Fault: 1-sigma noise on every timestamp").range(0, 10);
     s.param("stamp_backwards", 0.0, "", "Fault: probability a message is stamped before the previous one").range(0, 1);
     s.param("encoder_glitch", 0.0, "", "Fault: probability an odometry reading jumps").range(0, 1);
     s.publishes_port<msgs::laser_scan_t>("scan", "Laser scans (stamped at acquisition, delivered after the latency)");
