@@ -29,7 +29,7 @@ struct RunArgs {
   bool bench = false;
   bool check = false;
   bool strict = false;
-  double peer_timeout = 30;
+  double peer_timeout = 10;
   double max_seconds = 0;
 };
 

@@ -49,6 +49,7 @@ struct Instance {
   std::unique_ptr<NodeContext> context;
   std::unique_ptr<Node> node;
   SourceNode* source = nullptr;
+  bool finished = false;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -60,9 +61,11 @@ double seconds_since(Clock::time_point t0) {
 // Keeps the processes of a split run in step (see runner.hpp).
 class SplitCoordinator {
  public:
+  // `finish_node` runs the finish() of a node of this process when the
+  // driver asks for it.
   SplitCoordinator(Bus& bus, const PipelinePlan& plan, const std::vector<Instance>& local,
-                   double timeout_s)
-      : bus_(bus), timeout_s_(timeout_s) {
+                   double timeout_s, std::function<void(const std::string&)> finish_node)
+      : bus_(bus), timeout_s_(timeout_s), finish_node_(std::move(finish_node)) {
     pid_ = static_cast<int64_t>(mix_seed(static_cast<uint64_t>(getpid()) ^
                                          static_cast<uint64_t>(Clock::now().time_since_epoch().count())) >>
                                 1);
@@ -71,6 +74,8 @@ class SplitCoordinator {
       if (i.source) local_sources_.push_back(i.plan->name);
     }
     for (const auto& n : plan.nodes) {
+      for (const auto* ports : {&n.wiring.publishes, &n.wiring.subscribes})
+        for (const auto& [port, channel] : *ports) channels_.insert(channel);
       bool here = false;
       for (const auto& l : local_names_) here = here || l == n.name;
       if (!here) {
@@ -79,6 +84,12 @@ class SplitCoordinator {
       }
     }
     bus_.subscribe(kControlChannel, [this](const uint8_t* d, std::size_t n) { on_control(d, n); });
+    // Every message on the pipeline's channels this process has received,
+    // whoever sent it (not LCM's own, such as its self-test): the quiescence
+    // test of sync() compares it with what everyone has sent.
+    bus_.subscribe_all([this](const std::string& channel, const uint8_t*, std::size_t) {
+      if (channels_.count(channel)) ++received_;
+    });
   }
 
   bool driver() const { return !local_sources_.empty(); }
@@ -108,15 +119,9 @@ class SplitCoordinator {
         send(msgs::control_t::KIND_READY, 0, local_names_);
         last_announce = Clock::now();
       }
-      if (bus_.handle(started_ ? 1 : 50)) {
+      if (bus_.handle(started_ ? 5 : 50)) {
         last_message = Clock::now();
         continue;
-      }
-      // Quiet for a moment: everything before the SYNC, including what this
-      // process sent itself in reaction, has been handled.
-      if (pending_ack_ >= 0) {
-        send(msgs::control_t::KIND_ACK, pending_ack_, {});
-        pending_ack_ = -1;
       }
       if (seconds_since(last_message) > timeout_s_)
         throw std::runtime_error("no message from the source process for " +
@@ -124,24 +129,57 @@ class SplitCoordinator {
     }
   }
 
-  // Driver: after a step, wait until every peer (and this process) has
-  // handled it.
+  // Driver: after a step, wait until it has settled everywhere: rounds of
+  // SYNC, each answered at once by every peer with how many data messages
+  // it has sent and received, until every process has received every
+  // message anyone sent (a chain of reactions across processes takes a
+  // round per hop). A message lost on the way never settles, and ends the
+  // run at the timeout rather than leaving a silent gap.
   void sync() {
-    const int64_t seq = ++seq_;
-    send(msgs::control_t::KIND_SYNC, seq, {});
     const auto t0 = Clock::now();
-    while (!(own_sync_seen_ >= seq && all_acked(seq))) {
+    for (;;) {
+      const int64_t seq = ++seq_;
+      send(msgs::control_t::KIND_SYNC, seq, {});
+      auto sent = Clock::now();
+      while (!(own_sync_seen_ >= seq && all_acked(seq))) {
+        // Sent again while waiting: a SYNC lost on the way is not the end,
+        // and the peers hear that the driver is alive while one of them is
+        // slow to answer (or dead).
+        if (seconds_since(sent) > kResendSeconds) {
+          send(msgs::control_t::KIND_SYNC, seq, {});
+          sent = Clock::now();
+        }
+        if (seconds_since(t0) > timeout_s_)
+          throw std::runtime_error("a peer process stopped answering (no ACK for " + std::to_string(int(timeout_s_)) +
+                                   " s)");
+        bus_.handle(5);
+      }
+      if (settled()) return;
       if (seconds_since(t0) > timeout_s_)
-        throw std::runtime_error("a peer process stopped answering (no ACK for " +
-                                 std::to_string(int(timeout_s_)) + " s)");
-      bus_.handle(5);
+        throw std::runtime_error("messages were lost on the transport: after " + std::to_string(int(timeout_s_)) +
+                                 " s not every process has received what the others sent");
     }
   }
 
-  void end_of_stream() {
+  // Driver: a remote node's finish(), then the settling of what it sent.
+  void finish_remote(const std::string& node) {
+    send(msgs::control_t::KIND_FINISH, 0, {node});
+    sync();
+  }
+
+  // Driver: the end; `reason` says why it came early (interrupted, a bad
+  // record, a peer lost), so that the peers do not end as if all went well.
+  void end_of_stream(const std::string& reason) {
+    reason_ = reason;
     send(msgs::control_t::KIND_EOS, seq_ + 1, local_sources_);
+    reason_.clear();
     bus_.drain();
   }
+
+  // Peer: why the driver ended the run early, if it did.
+  const std::string& driver_reason() const { return driver_reason_; }
+
+  bool remote(const std::string& node) const { return remote_.count(node) > 0; }
 
  private:
   void send(int8_t kind, int64_t seq, const std::vector<std::string>& names) {
@@ -152,14 +190,36 @@ class SplitCoordinator {
     m.seq = seq;
     m.names = names;
     m.nnames = static_cast<int32_t>(names.size());
+    m.published = data_published();
+    m.received = received_;
+    m.reason = reason_;
+    ++control_sent_;
     bus_.publish_message(kControlChannel, m);
   }
+
+  int64_t data_published() const { return static_cast<int64_t>(bus_.messages_published()) - control_sent_; }
+
+  // Every process, this one included, has received all that all have sent
+  // (as of their answers to the last SYNC).
+  bool settled() const {
+    int64_t sent = own_published_;
+    for (const auto& [pid, c] : counts_) sent += c.published;
+    if (own_received_ != sent) return false;
+    for (const auto& [pid, c] : counts_)
+      if (c.received != sent) return false;
+    return true;
+  }
+
 
   void on_control(const uint8_t* data, std::size_t size) {
     msgs::control_t m;
     if (m.decode(data, 0, static_cast<int>(size)) < 0) return;
     if (m.process_id == pid_) {
-      if (m.kind == msgs::control_t::KIND_SYNC) own_sync_seen_ = m.seq;
+      if (m.kind == msgs::control_t::KIND_SYNC) {
+        own_sync_seen_ = m.seq;
+        own_published_ = data_published();
+        own_received_ = received_;
+      }
       return;
     }
     switch (m.kind) {
@@ -168,11 +228,23 @@ class SplitCoordinator {
         for (const auto& n : m.names) announced_.insert(n);
         break;
       case msgs::control_t::KIND_START: started_ = true; break;
-      case msgs::control_t::KIND_SYNC: pending_ack_ = m.seq; break;
+      // Everything sent before the SYNC has been handled (one thread, in
+      // order), so the counts are those of a process that has done its part.
+      case msgs::control_t::KIND_SYNC: send(msgs::control_t::KIND_ACK, m.seq, {}); break;
       case msgs::control_t::KIND_ACK:
-        if (peers_.count(m.process_id)) peers_[m.process_id] = m.seq;
+        if (peers_.count(m.process_id)) {
+          peers_[m.process_id] = m.seq;
+          counts_[m.process_id] = {m.published, m.received};
+        }
         break;
-      case msgs::control_t::KIND_EOS: ended_sources_ += m.names.size(); break;
+      case msgs::control_t::KIND_FINISH:
+        for (const auto& n : m.names)
+          if (!remote_.count(n)) finish_node_(n);
+        break;
+      case msgs::control_t::KIND_EOS:
+        ended_sources_ += m.names.size();
+        if (!m.reason.empty()) driver_reason_ = m.reason;
+        break;
       default: break;
     }
   }
@@ -194,13 +266,22 @@ class SplitCoordinator {
     return true;
   }
 
+  struct Counts {
+    int64_t published = 0, received = 0;
+  };
+  static constexpr double kResendSeconds = 0.25;
   Bus& bus_;
   double timeout_s_;
+  std::function<void(const std::string&)> finish_node_;
   int64_t pid_ = 0;
+  int64_t received_ = 0, control_sent_ = 0, own_published_ = 0, own_received_ = 0;
+  std::map<int64_t, Counts> counts_;  // process -> its counts in its last ACK
+  std::set<std::string> channels_;     // the pipeline's data channels
+  std::string reason_, driver_reason_;
   std::vector<std::string> local_names_, local_sources_;
   std::set<std::string> remote_, remote_sources_, announced_;
   std::map<int64_t, int64_t> peers_;  // process -> last ACKed seq
-  int64_t seq_ = 0, own_sync_seen_ = 0, pending_ack_ = -1;
+  int64_t seq_ = 0, own_sync_seen_ = 0;
   bool started_ = false;
   std::size_t ended_sources_ = 0;
 };
@@ -340,6 +421,22 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
     nodes.push_back(std::move(inst));
   }
 
+  // Sinks flush in finish(); a node's last messages reach the nodes after
+  // it. A node that cannot write its outputs (a full disk) does not stop the
+  // others writing theirs; the first such error is the run's.
+  std::exception_ptr failure;
+  const auto finish_node = [&](const std::string& name) {
+    for (auto& i : nodes)
+      if (i.plan->name == name && !i.finished) {
+        i.finished = true;
+        try {
+          i.node->finish();
+        } catch (const std::exception&) {
+          if (!failure) failure = std::current_exception();
+        }
+      }
+  };
+
   std::unique_ptr<SplitCoordinator> split;
   const bool partial = nodes.size() < plan.nodes.size();
   if (partial) {
@@ -347,15 +444,24 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
       throw InputError(SourceLocation{"command line", 0, 0, "--only"},
                        "running part of a pipeline needs a network transport (udpm:// or tcpq://), "
                        "not " + transport);
-    split = std::make_unique<SplitCoordinator>(bus, plan, nodes, options.peer_timeout_s);
+    split = std::make_unique<SplitCoordinator>(bus, plan, nodes, options.peer_timeout_s,
+                                               [&](const std::string& name) { finish_node(name); });
   }
 
   const auto t0 = Clock::now();
   std::optional<ProgressMeter> meter;
   if (options.progress) meter.emplace(Console::standard_error(), "wallslam");
-  std::exception_ptr failure;
+  bool peers_lost = false;
   if (split && !split->driver()) {
-    split->serve();
+    try {
+      split->serve();
+      if (!split->driver_reason().empty())
+        throw std::runtime_error("the source process ended the run early: " + split->driver_reason());
+    } catch (const std::runtime_error&) {
+      // The driver has gone, or ended early: write what this side has, and
+      // fail.
+      failure = std::current_exception();
+    }
   } else {
     if (split) split->wait_for_peers();
     bus.drain();
@@ -385,24 +491,42 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
     } catch (const InputError&) {
       // Bad input in the middle of a run: keep what was produced so far.
       failure = std::current_exception();
+    } catch (const std::runtime_error&) {
+      if (!split) throw;
+      // A peer died or messages were lost: this side writes what it has.
+      failure = std::current_exception();
+      peers_lost = true;
     }
   }
   report.interrupted = interrupt_flag();
 
-  // Sinks flush here; a node's last messages reach the nodes after it.
-  // A node that cannot write its outputs (a full disk) does not stop the
-  // others writing theirs; the first such error is the run's.
-  for (auto& i : nodes) {
+  // The finish phase in pipeline order, each node's last messages settled
+  // before the next finishes: across the processes of a split run too.
+  for (const auto& np : plan.nodes) {
+    const bool drive_finish = split && split->driver() && !peers_lost;
     try {
-      i.node->finish();
-      bus.drain();
+      if (drive_finish && split->remote(np.name)) {
+        split->finish_remote(np.name);
+        continue;
+      }
+      finish_node(np.name);
+      if (drive_finish) split->sync();
+      else bus.drain();
     } catch (const std::exception&) {
       if (!failure) failure = std::current_exception();
+      if (split) peers_lost = true;
     }
   }
   if (split && split->driver()) {
-    split->sync();
-    split->end_of_stream();
+    std::string reason = interrupt_flag() ? "interrupted" : "";
+    if (failure) {
+      try {
+        std::rethrow_exception(failure);
+      } catch (const std::exception& e) {
+        reason = e.what();
+      }
+    }
+    split->end_of_stream(reason);
   }
   report.wall_seconds = seconds_since(t0);
   if (meter) meter->finish(run_progress(nodes, report, report.last_utime, t0));

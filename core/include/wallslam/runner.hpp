@@ -11,9 +11,14 @@
 // nodes. Processes announce themselves (READY) on the control channel; the
 // process that runs the sources waits until every node of the pipeline is
 // accounted for, then steps its sources in lockstep: after each step it sends
-// SYNC and waits for every peer's ACK, which peers send after handling all
-// that came before. That keeps the message order of a one-process run when
-// the sources sit on one side of the split. At the end it sends EOS.
+// SYNC rounds, each ACKed at once by every peer with its counts of data
+// messages sent and received, until every process has received all that
+// anyone sent. The finish phase runs node by node in pipeline order (FINISH
+// to the process that runs a node, then the same settling), so a node's last
+// messages reach the nodes after it as in one process. At the end it sends
+// EOS, with the reason if the run ended early; a peer that stops answering,
+// or a driver that falls silent, ends the others' runs with their outputs
+// written and a message.
 
 #include <atomic>
 #include <filesystem>
@@ -32,7 +37,7 @@ struct RunOptions {
   std::string record_path;             // LCM event log of every channel, if set
   bool write_metrics = true;
   bool timing_in_metrics = true;       // false: metrics.json is reproducible byte for byte
-  double peer_timeout_s = 30;          // split runs: how long to wait for peers
+  double peer_timeout_s = 10;          // split runs: how long to wait for peers (to start, to answer)
   bool progress = false;               // show progress on stderr (see progress.hpp)
   bool strict = false;                 // any fault fails the run
   double max_input_seconds = 0;        // > 0: stop once the input has run this long
