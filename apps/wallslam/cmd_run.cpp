@@ -31,6 +31,7 @@ struct RunArgs {
   bool strict = false;
   double peer_timeout = 10;
   double max_seconds = 0;
+  double watchdog = 30;
 };
 
 std::set<std::string> parse_only(const std::string& list, const core::PipelinePlan& plan) {
@@ -73,6 +74,7 @@ int run(const RunArgs& a) {
   options.progress = !a.quiet;
   options.peer_timeout_s = a.peer_timeout;
   options.max_input_seconds = a.max_seconds;
+  options.watchdog_s = a.watchdog;
   options.strict = a.strict;
   core::Console::standard_error().set_quiet(a.quiet);
   core::install_interrupt_handlers();
@@ -110,6 +112,10 @@ CommandFn add_run_command(CLI::App& app) {
   cmd->add_option("--max-seconds", args->max_seconds,
                   "Stop after this many seconds of input (log or simulated time); the outputs cover that part")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--watchdog", args->watchdog,
+                  "Warn when one step (a source's emission and all it sets off) has not returned for this many "
+                  "seconds (0: off)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--no-timing", args->no_timing, "Leave timing out of metrics.json (byte-reproducible)");
   cmd->add_flag("--quiet,-q", args->quiet,
                 "No progress, warnings or summary on stderr (progress is one line redrawn on a terminal, "

@@ -1,7 +1,12 @@
 #include "wallslam/bus.hpp"
 
 #include <lcm/lcm.h>
+#include <netdb.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cstring>
 #include <stdexcept>
 
@@ -59,11 +64,52 @@ bool is_supported_transport(const std::string& url) {
   return false;
 }
 
+namespace {
+
+// tcpq://HOST:PORT needs an LCM TCP server. LCM's own client, finding none,
+// retries and then aborts the process in select() on a closed socket, so the
+// server is looked for here first, with a bounded wait.
+void require_tcpq_server(const std::string& url, const std::string& origin) {
+  std::string rest = url.substr(std::string("tcpq://").size());
+  rest = rest.substr(0, rest.find('?'));
+  const auto colon = rest.rfind(':');
+  const std::string host = colon == std::string::npos || rest.empty() ? "127.0.0.1" : rest.substr(0, colon);
+  const std::string port = colon == std::string::npos ? "7700" : rest.substr(colon + 1);
+  addrinfo hints{};
+  hints.ai_family = AF_UNSPEC;
+  hints.ai_socktype = SOCK_STREAM;
+  addrinfo* found = nullptr;
+  if (getaddrinfo(host.c_str(), port.c_str(), &hints, &found) != 0 || !found)
+    throw InputError(SourceLocation{origin}, "tcpq:// host '" + host + "' port '" + port + "' cannot be resolved");
+  bool reached = false;
+  for (addrinfo* a = found; a && !reached; a = a->ai_next) {
+    const int fd = socket(a->ai_family, a->ai_socktype | SOCK_NONBLOCK, a->ai_protocol);
+    if (fd < 0) continue;
+    if (connect(fd, a->ai_addr, a->ai_addrlen) == 0) reached = true;
+    else if (errno == EINPROGRESS) {
+      pollfd p{fd, POLLOUT, 0};
+      int err = 0;
+      socklen_t len = sizeof err;
+      reached = poll(&p, 1, 2000) == 1 && getsockopt(fd, SOL_SOCKET, SO_ERROR, &err, &len) == 0 && err == 0;
+    }
+    close(fd);
+  }
+  freeaddrinfo(found);
+  if (!reached)
+    throw InputError(SourceLocation{origin}, "no LCM TCP server answers at " + host + ":" + port +
+                                                 " (tcpq:// needs one running there; on one machine udpm://...?ttl=0 "
+                                                 "needs none)");
+}
+
+}  // namespace
+
 Bus::Bus(const std::string& url, const std::string& origin) : url_(url), origin_(origin) {
   in_process_ = url.rfind("memq://", 0) == 0;
   if (!is_supported_transport(url))
     throw InputError(SourceLocation{origin},
                      "unsupported transport '" + url + "': expected memq://, udpm://... or tcpq://...");
+  tcpq_ = url.rfind("tcpq://", 0) == 0;
+  if (tcpq_) require_tcpq_server(url, origin);
   lcm_ = lcm_create(url.c_str());
   if (!lcm_)
     throw InputError(SourceLocation{origin}, "LCM could not open transport '" + url +
@@ -76,6 +122,7 @@ Bus::~Bus() {
 }
 
 void Bus::publish(const std::string& channel, const void* data, std::size_t size) {
+  check_connected();
   if (lcm_publish(lcm_, channel.c_str(), data, static_cast<unsigned>(size)) != 0)
     throw std::runtime_error("LCM failed to publish on " + channel + " (" + url_ + ")");
   ++published_;
@@ -94,7 +141,15 @@ void Bus::subscribe_all(AnyHandler handler) {
   subscribers_.push_back(std::move(sub));
 }
 
+void Bus::check_connected() const {
+  // LCM's tcpq client closes its socket when the server goes, and then
+  // aborts the process in select(); say what happened instead.
+  if (tcpq_ && lcm_get_fileno(lcm_) < 0)
+    throw std::runtime_error("lost the connection to the LCM TCP server (" + url_ + ")");
+}
+
 std::size_t Bus::drain() {
+  check_connected();
   std::size_t n = 0;
   // Over a network transport, wait a moment of quiet so that messages this
   // process just sent itself have arrived.
@@ -120,6 +175,7 @@ void Bus::throw_runaway() {
 }
 
 bool Bus::handle(int timeout_ms) {
+  check_connected();
   const bool got = lcm_handle_timeout(lcm_, timeout_ms) > 0;
   if (got) ++delivered_;
   return got;

@@ -25,6 +25,7 @@ void Console::clear_status_line() {
 
 void Console::message(const std::string& line) {
   if (quiet_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
   clear_status_line();
   out_ << line << "\n";
   if (terminal_ && !shown_.empty()) out_ << shown_;
@@ -33,6 +34,7 @@ void Console::message(const std::string& line) {
 
 void Console::status(const std::string& line) {
   if (quiet_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
   if (!terminal_) {
     out_ << line << "\n" << std::flush;
     return;
@@ -43,6 +45,7 @@ void Console::status(const std::string& line) {
 }
 
 void Console::end_status() {
+  std::lock_guard<std::mutex> lock(mutex_);
   if (terminal_ && !shown_.empty()) out_ << "\n" << std::flush;
   shown_.clear();
 }

@@ -15,6 +15,7 @@
 #include "wallslam/io/atomic_file.hpp"
 #include "wallslam/io/json_text.hpp"
 #include "wallslam/progress.hpp"
+#include "wallslam/watchdog.hpp"
 #include "wallslam/random.hpp"
 #include "wallslam/strings.hpp"
 
@@ -369,6 +370,7 @@ void write_metrics(const fs::path& file, const PipelinePlan& plan, const std::ve
   if (report.stopped_at_max_input) j["stopped_at_max_seconds"] = true;
   if (!error.empty()) j["error"] = error;
   j["faults_total"] = report.total_faults;
+  if (with_timing && report.slow_steps) j["slow_steps"] = report.slow_steps;  // timing: not reproducible
   nlohmann::ordered_json faults = nlohmann::ordered_json::object();
   for (const auto& i : nodes)
     for (const auto& [kind, n] : i.metrics->fault_counts()) faults[i.plan->name + "." + kind] = n;
@@ -452,6 +454,9 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
   std::optional<ProgressMeter> meter;
   if (options.progress) meter.emplace(Console::standard_error(), "wallslam");
   bool peers_lost = false;
+  StepWatchdog watchdog(options.watchdog_s, [](const std::string& m) {
+    Console::standard_error().message("wallslam: warning: " + m);
+  });
   if (split && !split->driver()) {
     try {
       split->serve();
@@ -478,6 +483,7 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
       }
       now_utime = when;
       report.last_utime = std::max(report.last_utime, when);
+      watchdog.begin(report.source_steps, utime_to_seconds(when - report.first_utime));
       for (auto& i : nodes)
         if (i.source == src) {
           ScopedStageTimer timer(*i.metrics);
@@ -485,6 +491,7 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
         }
       if (split) split->sync();
       else bus.drain();
+      watchdog.end();
       ++report.source_steps;
       if (meter && meter->due(seconds_since(t0))) meter->update(run_progress(nodes, report, now_utime, t0));
     }
@@ -528,6 +535,7 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
     }
     split->end_of_stream(reason);
   }
+  report.slow_steps = watchdog.reported();
   report.wall_seconds = seconds_since(t0);
   if (meter) meter->finish(run_progress(nodes, report, report.last_utime, t0));
   const double duration = utime_to_seconds(report.last_utime - report.first_utime);

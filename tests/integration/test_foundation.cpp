@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <unistd.h>
 
 #include "test_support.hpp"
@@ -139,6 +141,16 @@ TEST(Cli, CheckRefusesAnUnknownTransport) {
                           "--check"});
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("transport 'bogus://x': expected memq://"), std::string::npos) << r.err;
+}
+
+TEST(Cli, TcpqWithNoServerIsAOneLineErrorNotAnAbort) {
+  // LCM's own client retries and then aborts the process (select() on a
+  // closed socket) when no server answers.
+  const auto r = run_cli({"run", (share_dir() / "pipelines/slam_sim.yaml").string(), "--transport",
+                          "tcpq://127.0.0.1:1", "--only", "sim", "-q"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("no LCM TCP server answers at 127.0.0.1:1"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 TEST(Cli, HelpEverywhere) {

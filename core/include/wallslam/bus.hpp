@@ -72,8 +72,9 @@ class Bus {
 
  private:
   [[noreturn]] void throw_runaway();
+  void check_connected() const;
   std::string url_, origin_;
-  bool in_process_ = true;
+  bool in_process_ = true, tcpq_ = false;
   lcm_t* lcm_ = nullptr;
   std::vector<std::unique_ptr<BusSubscriber>> subscribers_;
   std::vector<uint8_t> buffer_;

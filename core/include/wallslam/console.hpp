@@ -6,8 +6,10 @@
 // printed above it (the line is cleared, the message written, the line drawn
 // again). Elsewhere (a log file, a job array's output) there is no redrawing:
 // each status is a plain line of its own, and the caller decides how often.
+// Safe to call from several threads.
 
 #include <iosfwd>
+#include <mutex>
 #include <string>
 
 namespace wallslam::core {
@@ -37,6 +39,7 @@ class Console {
   void clear_status_line();
 
   std::ostream& out_;
+  std::mutex mutex_;  // a watchdog's thread writes too
   bool terminal_;
   bool quiet_ = false;
   std::string shown_;  // the status line on screen (terminal only)

@@ -41,6 +41,7 @@ struct RunOptions {
   bool progress = false;               // show progress on stderr (see progress.hpp)
   bool strict = false;                 // any fault fails the run
   double max_input_seconds = 0;        // > 0: stop once the input has run this long
+  double watchdog_s = 0;               // > 0: warn when a step has not returned for this long
 };
 
 struct RunReport {
@@ -58,6 +59,7 @@ struct RunReport {
   bool interrupted = false;
   bool stopped_at_max_input = false;   // RunOptions::max_input_seconds reached
   int64_t total_faults = 0;
+  uint64_t slow_steps = 0;             // steps the watchdog reported
   // Why the run's outputs cannot be trusted (a node lost most of an input,
   // a node's own verdict, or any fault under --strict); empty: none.
   std::vector<std::string> failures;
