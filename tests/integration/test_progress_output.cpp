@@ -27,11 +27,6 @@ std::vector<std::string> run_args(const TempDir& dir, const std::string& rawlog)
           (dir / "out").string()};
 }
 
-int count_of(const std::string& text, const std::string& part) {
-  int n = 0;
-  for (auto i = text.find(part); i != std::string::npos; i = text.find(part, i + 1)) ++n;
-  return n;
-}
 
 std::string quoted(const std::vector<std::string>& args) {
   std::string cmd = "'" + cli().string() + "'";

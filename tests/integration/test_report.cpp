@@ -36,11 +36,6 @@ Browser open_in_chromium(const TempDir& dir, const std::filesystem::path& page, 
   return b;
 }
 
-int count_of(const std::string& text, const std::string& part) {
-  int n = 0;
-  for (auto i = text.find(part); i != std::string::npos; i = text.find(part, i + 1)) ++n;
-  return n;
-}
 
 void expect_script_ran_cleanly(const Browser& b) {
   ASSERT_EQ(b.exit_code, 0);

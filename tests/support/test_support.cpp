@@ -86,6 +86,12 @@ void write_file(const fs::path& file, const std::string& content) {
   out << content;
 }
 
+int count_of(const std::string& text, const std::string& part) {
+  int n = 0;
+  for (auto i = text.find(part); i != std::string::npos; i = text.find(part, i + 1)) ++n;
+  return n;
+}
+
 std::vector<std::string> list_files(const fs::path& dir) {
   std::vector<std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(dir))

@@ -39,6 +39,8 @@ CommandResult run_shell(const std::string& command);
 
 std::string read_file(const std::filesystem::path& file);
 void write_file(const std::filesystem::path& file, const std::string& content);
+// How many times `part` occurs in `text` (overlapping occurrences too).
+int count_of(const std::string& text, const std::string& part);
 // Every regular file below `dir`, relative paths, sorted.
 std::vector<std::string> list_files(const std::filesystem::path& dir);
 

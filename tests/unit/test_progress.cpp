@@ -4,10 +4,12 @@
 
 #include <sstream>
 
+#include "test_support.hpp"
 #include "wallslam/console.hpp"
 #include "wallslam/progress.hpp"
 
 using namespace wallslam::core;
+using wallslam::test::count_of;
 
 namespace {
 
@@ -19,11 +21,6 @@ ProgressSample at(double elapsed, std::optional<double> fraction, uint64_t count
   return s;
 }
 
-int count_of(const std::string& text, const std::string& part) {
-  int n = 0;
-  for (auto i = text.find(part); i != std::string::npos; i = text.find(part, i + 1)) ++n;
-  return n;
-}
 
 }  // namespace
 
