@@ -45,9 +45,8 @@ ProgressMeter::ProgressMeter(Console& console, std::string prefix, ProgressOptio
 
 bool ProgressMeter::due(double elapsed_s) const {
   if (console_.quiet()) return false;
-  if (!shown_any_) return true;
-  if (console_.terminal()) return elapsed_s - last_shown_s_ >= options_.redraw_s;
-  return knows_length_ || elapsed_s - last_shown_s_ >= options_.plain_period_s;
+  if (!shown_any_ || !console_.terminal()) return true;  // off a terminal, update() decides
+  return elapsed_s - last_shown_s_ >= options_.redraw_s;
 }
 
 void ProgressMeter::show(const ProgressSample& s) {
@@ -58,12 +57,12 @@ void ProgressMeter::show(const ProgressSample& s) {
 
 void ProgressMeter::update(const ProgressSample& s) {
   if (!due(s.elapsed_s)) return;
-  knows_length_ = s.fraction.has_value();
-  if (console_.terminal() || !s.fraction) {
-    // Off a terminal with no known length the first sample is not worth a
-    // line; the period starts there.
-    if (console_.terminal() || shown_any_) show(s);
-    else shown_any_ = true, last_shown_s_ = s.elapsed_s;
+  if (console_.terminal()) return show(s);
+  if (!s.fraction) {
+    // Off a terminal with no known length: a line every period, the first
+    // once a period has passed.
+    if (!shown_any_) shown_any_ = true, last_shown_s_ = s.elapsed_s;
+    else if (s.elapsed_s - last_shown_s_ >= options_.plain_period_s) show(s);
     return;
   }
   const auto milestone = static_cast<int64_t>(std::floor(std::clamp(*s.fraction, 0.0, 1.0) / options_.milestone + 1e-9));

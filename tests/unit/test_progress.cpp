@@ -89,3 +89,14 @@ TEST(Progress, QuietShowsNothing) {
   meter.finish(at(1, 1.0));
   EXPECT_EQ(out.str(), "");
 }
+
+TEST(Progress, OffATerminalALengthLearnedLateStillGivesItsMilestones) {
+  // An explorer's budget is known only once it has a pose: the first
+  // samples have no length.
+  std::ostringstream out;
+  Console console(out, false);
+  ProgressMeter meter(console, "run");
+  for (int i = 0; i < 5; ++i) meter.update(at(i * 0.001, std::nullopt, i));
+  for (int i = 0; i <= 100; ++i) meter.update(at(0.01 + i * 0.001, i / 100.0, i));
+  EXPECT_EQ(count_of(out.str(), "\n"), 10) << out.str();
+}

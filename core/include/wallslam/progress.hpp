@@ -39,9 +39,9 @@ class ProgressMeter {
  public:
   ProgressMeter(Console& console, std::string prefix, ProgressOptions options = {});
 
-  // Whether update() would show anything at this elapsed time; lets a caller
-  // skip gathering a sample. Always true off a terminal when the length is
-  // known (the milestone decides there).
+  // Whether update() may show anything at this elapsed time; lets a caller
+  // skip gathering a sample. Always true off a terminal (the milestone or
+  // the period decides there).
   bool due(double elapsed_s) const;
   void update(const ProgressSample& s);
   // The last state: redrawn and ended on a terminal; elsewhere the line of the
@@ -57,7 +57,6 @@ class ProgressMeter {
   bool shown_any_ = false;
   double last_shown_s_ = 0;
   int64_t last_milestone_ = 0;
-  bool knows_length_ = false;
 };
 
 }  // namespace wallslam::core
