@@ -350,8 +350,44 @@ std::string summarize_faults(const std::vector<Instance>& nodes) {
   return "faults: " + std::to_string(total) + " (" + join(parts, ", ") + ")";
 }
 
+// A required input that got nothing in a run of some length: the sensor
+// (or the node feeding it) is lost, and every output after it is empty.
+constexpr uint64_t kStepsBeforeSilenceFails = 50;
+
+// One line per silent channel at the root of the silence: channels whose
+// publishers are silent themselves (everything after a lost laser) are left
+// out, so the line names what was lost.
+std::vector<std::string> silent_inputs(const std::vector<Instance>& nodes, const RunReport& report) {
+  std::vector<std::string> out;
+  if (report.source_steps < kStepsBeforeSilenceFails || report.interrupted) return out;
+  std::map<std::string, std::vector<std::string>> silent;  // channel -> nodes waiting on it
+  std::set<std::string> starved;                           // nodes with a silent wired input
+  for (const auto& i : nodes)
+    for (const auto& port : i.plan->plugin->spec.subscribes) {
+      const auto wired = i.plan->wiring.subscribes.find(port.name);
+      if (wired == i.plan->wiring.subscribes.end() || i.metrics->received_count(port.name) > 0) continue;
+      starved.insert(i.plan->name);
+      if (port.required) silent[wired->second].push_back(i.plan->name);
+    }
+  for (const auto& [channel, readers] : silent) {
+    std::vector<std::string> publishers;
+    bool downstream = false;
+    for (const auto& i : nodes)
+      for (const auto& [port, c] : i.plan->wiring.publishes)
+        if (c == channel) {
+          publishers.push_back(i.plan->name);
+          downstream = downstream || starved.count(i.plan->name);
+        }
+    if (downstream) continue;
+    out.push_back("channel " + channel + (publishers.empty() ? "" : " (from " + join(publishers, ", ") + ")") +
+                  " carried nothing in " + std::to_string(report.source_steps) + " source steps, and " +
+                  join(readers, ", ") + " need it: that sensor is lost");
+  }
+  return out;
+}
+
 std::vector<std::string> run_failures(const std::vector<Instance>& nodes, const RunReport& report, bool strict) {
-  std::vector<std::string> failures;
+  std::vector<std::string> failures = silent_inputs(nodes, report);
   for (const auto& i : nodes)
     if (auto f = i.metrics->failure()) failures.push_back(*f);
   if (strict && report.total_faults > 0) failures.push_back("--strict: " + report.fault_summary);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <mrpt/opengl/COpenGLScene.h>
 #include <nlohmann/json.hpp>
 #include <octomap/OcTree.h>
@@ -167,4 +169,19 @@ TEST(SlamPipeline, AnInterruptedRunWritesWhatItHas) {
   for (const char* f : {"slam.tum", "ground_truth.tum", "map.json", "map.png", "map.3Dscene", "octomap.bt"})
     EXPECT_GT(std::filesystem::file_size(dir / "run" / f), 0u) << f;
   EXPECT_NO_THROW(nlohmann::json::parse(read_file(dir / "run" / "map.json")));
+}
+
+TEST(SlamPipeline, ARunThatLosesEveryScanFailsNamingTheLaser) {
+  // Every scan dropped: before, exit 0 with empty outputs and only a
+  // warning from the map writer.
+  TempDir dir("slam_no_laser");
+  const auto r = run_cli({"run", (share_dir() / "pipelines/slam_sim.yaml").string(), "--var",
+                          "WORLD=../worlds/test_yard.yaml", "--var", "ROUTE=../worlds/test_yard_route.yaml", "--set",
+                          "sim.laser_dropout=1", "-o", (dir / "run").string(), "-q"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("channel SCAN (from sim) carried nothing in "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("and walls, endpoints, octomap need it: that sensor is lost"), std::string::npos) << r.err;
+  // One line: what came after the laser (motions, the map) is not listed.
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(read_file(dir / "run" / "metrics.json").find("that sensor is lost"), std::string::npos);
 }
