@@ -9,8 +9,6 @@
 
 #include <unistd.h>
 
-#include <functional>
-
 #include "test_support.hpp"
 
 using namespace wallslam::test;
@@ -46,7 +44,21 @@ class SplitRuns : public ::testing::Test {
       EXPECT_EQ(read_file(dir / "one" / f), read_file(dir / out / f)) << f;
   }
 
+  // The three processes in "killed", the one named `victim` (sinks,
+  // filters or source) killed with SIGKILL once the source's progress has
+  // reached 30 %; each one's stderr in progress.txt(.sinks, .filters).
+  CommandResult killed_run(const std::string& victim) const {
+    std::string cmd = process("killed", kSinks, 3) + " 2> '" + progress + ".sinks' & sinks=$!; " +
+                      process("killed", kFilters, 3) + " 2> '" + progress + ".filters' & filters=$!; " +
+                      process("killed", "source", 3, false) + " 2> '" + progress + "' & source=$!; " +
+                      "for i in $(seq 1 6000); do grep -q 'wallslam: [3-9][0-9]%' '" + progress +
+                      "' && break; kill -0 $source 2>/dev/null || break; sleep 0.05; done; kill -9 $" + victim + "; ";
+    for (const char* p : {"sinks", "filters", "source"}) cmd += "wait $" + std::string(p) + "; echo " + p + "=$?; ";
+    return run_shell(cmd);
+  }
+
   TempDir dir{"split_runs"};
+  const std::string progress = (dir / "progress.txt").string();
   std::string rawlog;
   // A port of this test process's own, so that tests running at once never
   // hear each other (on Linux a multicast socket hears every group on its
@@ -81,29 +93,8 @@ TEST_F(SplitRuns, FourProcessesGiveTheOneProcessOutputs) {
   expect_same_as_one_process("four");
 }
 
-namespace {
-
-// The three processes, the one named `victim` (sinks, filters or source)
-// killed with SIGKILL once the source's progress has reached 30 %.
-std::string killed_run(const std::function<std::string(const std::string&, const std::string&, bool)>& proc,
-                       const std::string& progress, const std::string& victim) {
-  std::string cmd = proc(kSinks, "sinks", true) + " 2> '" + progress + ".sinks' & sinks=$!; " +
-                    proc(kFilters, "filters", true) + " 2> '" + progress + ".filters' & filters=$!; " +
-                    proc("source", "source", false) + " 2> '" + progress + "' & source=$!; " +
-                    "for i in $(seq 1 6000); do grep -q 'wallslam: [3-9][0-9]%' '" + progress +
-                    "' && break; kill -0 $source 2>/dev/null || break; sleep 0.05; done; kill -9 $" + victim + "; ";
-  for (const char* p : {"sinks", "filters", "source"}) cmd += "wait $" + std::string(p) + "; echo " + p + "=$?; ";
-  return cmd;
-}
-
-}  // namespace
-
 TEST_F(SplitRuns, AKilledSinkProcessIsNoticedAndTheOthersWriteTheirs) {
-  const std::string progress = (dir / "progress.txt").string();
-  const auto proc = [&](const std::string& only, const std::string&, bool quiet) {
-    return process("killed", only, 3, quiet);
-  };
-  const auto r = run_shell(killed_run(proc, progress, "sinks"));
+  const auto r = killed_run("sinks");
   EXPECT_NE(r.out.find("sinks=137"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("source=1"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("filters=1"), std::string::npos) << r.out;
@@ -118,19 +109,14 @@ TEST_F(SplitRuns, AKilledSinkProcessIsNoticedAndTheOthersWriteTheirs) {
 }
 
 TEST_F(SplitRuns, AKilledSourceProcessIsNoticedAndTheOthersWriteTheirs) {
-  const std::string progress = (dir / "progress.txt").string();
-  const auto proc = [&](const std::string& only, const std::string&, bool quiet) {
-    return process("killed", only, 3, quiet);
-  };
-  const auto r = run_shell(killed_run(proc, progress, "source"));
+  const auto r = killed_run("source");
   EXPECT_NE(r.out.find("source=137"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("sinks=1"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("filters=1"), std::string::npos) << r.out;
   for (const char* side : {".sinks", ".filters"})
     EXPECT_NE(read_file(progress + side).find("no message from the source process"), std::string::npos)
         << read_file(progress + side);
-  // What each side had is written: the filter's trajectory, the sinks' map
-  // of what reached them.
+  // What reached the sinks is written: the trajectories, the octomap.
   for (const char* f : {"odometry.tum", "slam.tum", "octomap.bt"})
     EXPECT_TRUE(std::filesystem::exists(dir / "killed" / f)) << f;
 }
