@@ -128,7 +128,9 @@ class Figure {
 
 // The items and the layout, for the writers.
 struct Figure::Item {
-  enum Kind { Polyline, Segments, Marks, Points, Polygon, Ellipse, Label, Raster } kind;
+  enum Kind { Polyline, Segments, Marks, Points, Polygon, Ellipse, Label, Raster } kind = Polyline;
+  Item() = default;
+  explicit Item(Kind k) : kind(k) {}
   std::vector<Eigen::Vector2d> pts;  // polyline, marks, points, polygon; segments as pairs a0 b0 a1 b1 ...
   Stroke stroke;
   Mark mark;
