@@ -204,9 +204,9 @@ class SplitCoordinator {
   // (as of their answers to the last SYNC).
   bool settled() const {
     int64_t sent = own_published_;
-    for (const auto& [pid, c] : counts_) sent += c.published;
+    for (const auto& [pid, c] : peers_) sent += c.published;
     if (own_received_ != sent) return false;
-    for (const auto& [pid, c] : counts_)
+    for (const auto& [pid, c] : peers_)
       if (c.received != sent) return false;
     return true;
   }
@@ -225,7 +225,7 @@ class SplitCoordinator {
     }
     switch (m.kind) {
       case msgs::control_t::KIND_READY:
-        if (!peers_.count(m.process_id)) peers_[m.process_id] = 0;
+        peers_.try_emplace(m.process_id);
         for (const auto& n : m.names) announced_.insert(n);
         break;
       case msgs::control_t::KIND_START: started_ = true; break;
@@ -233,10 +233,7 @@ class SplitCoordinator {
       // order), so the counts are those of a process that has done its part.
       case msgs::control_t::KIND_SYNC: send(msgs::control_t::KIND_ACK, m.seq, {}); break;
       case msgs::control_t::KIND_ACK:
-        if (peers_.count(m.process_id)) {
-          peers_[m.process_id] = m.seq;
-          counts_[m.process_id] = {m.published, m.received};
-        }
+        if (auto p = peers_.find(m.process_id); p != peers_.end()) p->second = {m.seq, m.published, m.received};
         break;
       case msgs::control_t::KIND_FINISH:
         for (const auto& n : m.names)
@@ -262,13 +259,14 @@ class SplitCoordinator {
     return join(missing, ", ");
   }
   bool all_acked(int64_t seq) const {
-    for (const auto& [pid, acked] : peers_)
-      if (acked < seq) return false;
+    for (const auto& [pid, p] : peers_)
+      if (p.acked < seq) return false;
     return true;
   }
 
-  struct Counts {
-    int64_t published = 0, received = 0;
+  // A peer as of its last ACK: the SYNC it answered, its message counts.
+  struct Peer {
+    int64_t acked = 0, published = 0, received = 0;
   };
   static constexpr double kResendSeconds = 0.25;
   Bus& bus_;
@@ -276,12 +274,11 @@ class SplitCoordinator {
   std::function<void(const std::string&)> finish_node_;
   int64_t pid_ = 0;
   int64_t received_ = 0, control_sent_ = 0, own_published_ = 0, own_received_ = 0;
-  std::map<int64_t, Counts> counts_;  // process -> its counts in its last ACK
   std::set<std::string> channels_;     // the pipeline's data channels
   std::string reason_, driver_reason_;
   std::vector<std::string> local_names_, local_sources_;
   std::set<std::string> remote_, remote_sources_, announced_;
-  std::map<int64_t, int64_t> peers_;  // process -> last ACKed seq
+  std::map<int64_t, Peer> peers_;  // by process id
   int64_t seq_ = 0, own_sync_seen_ = 0;
   bool started_ = false;
   std::size_t ended_sources_ = 0;

@@ -32,28 +32,28 @@ void Figure::grow(const Eigen::Vector2d& p) {
   drawn_[3] = std::max(drawn_[3], p.y());
 }
 
-void Figure::add_legend(const std::string& label, Item& item) {
-  item.layer = label;
-  if (label.empty()) return;
-  for (const auto& e : legend_)
-    if (e.label == label) return;
-  LegendEntry e;
-  e.label = label;
-  e.sample = item;
-  e.sample.pts.clear();
-  e.sample.image = cv::Mat();
-  legend_.push_back(std::move(e));
+// The item drawn last, its points in the extent, its legend entry made
+// (once per label).
+void Figure::add(Item item, const std::string& legend) {
+  for (const auto& p : item.pts) grow(p);
+  item.layer = legend;
+  if (!legend.empty() && std::none_of(legend_.begin(), legend_.end(), [&](const LegendEntry& e) { return e.label == legend; })) {
+    LegendEntry e;
+    e.label = legend;
+    e.sample = item;
+    e.sample.pts.clear();
+    legend_.push_back(std::move(e));
+  }
+  items_.push_back(std::move(item));
 }
 
 void Figure::polyline(std::vector<Eigen::Vector2d> pts, Stroke stroke, const std::string& legend, bool closed) {
   if (pts.size() < 2) return;
-  for (const auto& p : pts) grow(p);
   Item i{Item::Polyline};
   i.pts = std::move(pts);
   i.stroke = stroke;
   i.closed = closed;
-  add_legend(legend, i);
-  items_.push_back(std::move(i));
+  add(std::move(i), legend);
 }
 
 void Figure::segments(std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> segs, Stroke stroke,
@@ -61,61 +61,50 @@ void Figure::segments(std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> s
   if (segs.empty()) return;
   Item i{Item::Segments};
   for (const auto& [a, b] : segs) {
-    grow(a);
-    grow(b);
     i.pts.push_back(a);
     i.pts.push_back(b);
   }
   i.stroke = stroke;
-  add_legend(legend, i);
-  items_.push_back(std::move(i));
+  add(std::move(i), legend);
 }
 
 void Figure::marks(std::vector<Eigen::Vector2d> centres, Mark mark, const std::string& legend) {
   if (centres.empty()) return;
-  for (const auto& p : centres) grow(p);
   Item i{Item::Marks};
   i.pts = std::move(centres);
   i.mark = mark;
-  add_legend(legend, i);
-  items_.push_back(std::move(i));
+  add(std::move(i), legend);
 }
 
 void Figure::points(std::vector<Eigen::Vector2d> pts, Colour colour, const std::string& legend) {
   if (pts.empty()) return;
-  for (const auto& p : pts) grow(p);
   Item i{Item::Points};
   i.pts = std::move(pts);
   i.fill = colour;
-  add_legend(legend, i);
-  items_.push_back(std::move(i));
+  add(std::move(i), legend);
 }
 
 void Figure::polygon(std::vector<Eigen::Vector2d> outline, Colour fill, std::optional<Stroke> edge,
                      const std::string& legend) {
   if (outline.size() < 3) return;
-  for (const auto& p : outline) grow(p);
   Item i{Item::Polygon};
   i.pts = std::move(outline);
   i.fill = fill;
   i.has_edge = edge.has_value();
   if (edge) i.stroke = *edge;
-  add_legend(legend, i);
-  items_.push_back(std::move(i));
+  add(std::move(i), legend);
 }
 
 void Figure::ellipse(const Eigen::Vector2d& centre, double a, double b, double angle, Stroke stroke,
                      const std::string& legend) {
   if (!centre.allFinite() || !std::isfinite(a) || !std::isfinite(b)) return;
-  grow(centre);
   Item i{Item::Ellipse};
   i.pts = {centre};
   i.a = a;
   i.b = b;
   i.angle = angle;
   i.stroke = stroke;
-  add_legend(legend, i);
-  items_.push_back(std::move(i));
+  add(std::move(i), legend);
 }
 
 void Figure::label(const Eigen::Vector2d& at, std::string text, Colour colour) {

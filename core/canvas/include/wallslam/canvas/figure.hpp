@@ -115,7 +115,7 @@ class Figure {
 
  private:
   void grow(const Eigen::Vector2d& p);
-  void add_legend(const std::string& label, Item& item);
+  void add(Item item, const std::string& legend);
 
   std::string title_, subtitle_;
   double px_per_m_ = 4, pad_m_ = 3;
