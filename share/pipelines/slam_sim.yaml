@@ -17,7 +17,8 @@ nodes:
     publishes: { scan: SCAN, odometry: ODOM, imu: IMU, ground_truth: GROUND_TRUTH }
   - name: dead_reckoning
     plugin: odometry_inertial
-    params: { glitch_speed_factor: 2 }  # encoder glitches: the robot profile gives the top speed
+    # The robot profile gives the top speed (encoder glitches) and the turn slip (IMU outages).
+    params: { glitch_speed_factor: 2, turn_slip_prior_from_robot: true }
     subscribes: { odometry: ODOM, imu: IMU, scan: SCAN }
     publishes: { motion: MOTION, pose: DR_POSE }
   - name: walls

@@ -11,8 +11,8 @@ using namespace wallslam::test;
 
 namespace {
 
-std::string pipeline(const std::string& mode, const std::string& faults) {
-  return R"(seed: 2
+std::string pipeline(const std::string& mode, const std::string& faults, const std::string& dr_params, int seed) {
+  return "seed: " + std::to_string(seed) + R"(
 robot: $include{)" + (share_dir() / "robots/artv2.yaml").string() + R"(}
 nodes:
   - name: sim
@@ -24,7 +24,7 @@ nodes:
     publishes: { scan: SCAN, odometry: ODOM, imu: IMU, ground_truth: GT }
   - name: dr
     plugin: odometry_inertial
-    params: { mode: )" + mode + R"( }
+    params: { mode: )" + mode + dr_params + R"( }
     subscribes: { odometry: ODOM, imu: IMU, scan: SCAN }
     publishes: { motion: MOTION, pose: POSE }
   - name: out
@@ -34,8 +34,8 @@ nodes:
 }
 
 nlohmann::json run(const TempDir& dir, const std::string& name, const std::string& mode,
-                   const std::string& faults = "") {
-  write_file(dir / (name + ".yaml"), pipeline(mode, faults));
+                   const std::string& faults = "", const std::string& dr_params = "", int seed = 2) {
+  write_file(dir / (name + ".yaml"), pipeline(mode, faults, dr_params, seed));
   const auto r = run_cli({"run", (dir / (name + ".yaml")).string(), "--out", (dir / name).string(), "-q"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return nlohmann::json::parse(read_file(dir / name / "metrics.json"));
@@ -79,12 +79,60 @@ TEST(DeadReckoning, ImuOutageFallsBackToOdometryAndIsCounted) {
 
 TEST(DeadReckoning, OutOfOrderSamplesAreDroppedAndCounted) {
   TempDir dir("dr_backwards");
-  const auto m = run(dir, "backwards", "fused", "      stamp_backwards: 0.02\n      stamp_jitter: 0.002");
+  const auto m = run(dir, "backwards", "fused", "      stamp_backwards: 0.02\n      stamp_jitter: 0.002\n      restamp: off");
   const auto faults = m["nodes"]["dr"]["faults"];
   EXPECT_GT(faults["odometry_out_of_order"].get<int>(), 10);
   EXPECT_GT(faults["imu_out_of_order"].get<int>(), 10);
+  EXPECT_GT(m["nodes"]["sim"]["faults"]["time_backwards"].get<int>(), 20);  // counted where they enter
   // Still a usable trajectory.
   EXPECT_LT(ate(dir, "backwards"), 3.0);
+}
+
+TEST(DeadReckoning, StampsJitteredOutOfOrderAreRestampedNotDropped) {
+  TempDir dir("dr_jitter");
+  run(dir, "clean", "fused");
+  const auto m = run(dir, "jitter", "fused", "      stamp_jitter: 0.1");
+  const auto off = run(dir, "jitter_off", "fused", "      stamp_jitter: 0.1\n      restamp: off");
+  // Every stream's clock engaged, and said so once.
+  EXPECT_EQ(m["nodes"]["sim"]["faults"]["stamp_jitter"].get<int>(), 3);
+  EXPECT_GT(m["nodes"]["sim"]["faults"]["time_backwards"].get<int>(), 1000);
+  EXPECT_NEAR(m["nodes"]["sim"]["values"]["restamp.imu.jitter_ms"].get<double>(), 100, 20);
+  // Out-of-order readings reach the dead reckoning only before the clocks
+  // engage; without them, a fifth of all readings are dropped.
+  auto drops = [](const nlohmann::json& run) {
+    int n = 0;
+    for (const char* kind : {"odometry_out_of_order", "imu_out_of_order", "scan_out_of_order"})
+      n += run["nodes"]["dr"]["faults"].value(kind, 0);
+    return n;
+  };
+  EXPECT_LT(drops(m), 200);
+  EXPECT_GT(drops(off), 3000);
+  EXPECT_LT(ate(dir, "jitter"), 2 * ate(dir, "clean"));
+  EXPECT_LT(ate(dir, "jitter"), ate(dir, "jitter_off"));
+}
+
+TEST(DeadReckoning, AnImuOutageIsBridgedWithTheTurnSlipTheGyroShowed) {
+  // The outage comes after the yard's first turns: the fit has learned the
+  // base's turn slip by then. Each turn's slip has a random part, so one
+  // route can be unlucky: five seeds.
+  TempDir dir("dr_slip");
+  const std::string outage = "      imu_outages: [90, 145]";
+  int better = 0;
+  double sum_on = 0, sum_off = 0;
+  for (int seed = 1; seed <= 5; ++seed) {
+    const std::string on = "on" + std::to_string(seed), off = "off" + std::to_string(seed);
+    const auto m = run(dir, on, "fused", outage, "", seed);
+    run(dir, off, "fused", outage, ", turn_calibration: false", seed);
+    const auto dr = m["nodes"]["dr"];
+    EXPECT_GT(dr["counters"]["outage_scans_slip_corrected"].get<int>(), 250);  // 55 s at 5 Hz
+    EXPECT_GE(dr["counters"]["turn_slip.turns"].get<int>(), 3);
+    const double a_on = ate(dir, on), a_off = ate(dir, off);
+    better += a_on < a_off;
+    sum_on += a_on;
+    sum_off += a_off;
+  }
+  EXPECT_GE(better, 4);
+  EXPECT_LT(sum_on, 0.8 * sum_off);
 }
 
 TEST(DeadReckoning, LostScansAndNanBeamsDoNotDisturbIt) {

@@ -1,6 +1,6 @@
 add_library(wallslam_dead_reckoning SHARED
   dead_reckoning_parameters.cpp inertial_integrator.cpp odometry_buffer.cpp heading_fusion.cpp motion_model.cpp
-  tilt_buffer.cpp encoder_glitch_filter.cpp)
+  tilt_buffer.cpp encoder_glitch_filter.cpp turn_slip_calibration.cpp)
 add_library(wallslam::dead_reckoning ALIAS wallslam_dead_reckoning)
 target_include_directories(wallslam_dead_reckoning PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(wallslam_dead_reckoning PUBLIC wallslam::core)

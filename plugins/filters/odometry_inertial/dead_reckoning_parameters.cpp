@@ -38,6 +38,13 @@ const core::ParamTable<DeadReckoningOptions>& dead_reckoning_params() {
                "the base's real top speed (a robot profile): off by default, because logs of other bases burst "
                "readings after logging gaps, and their real steps look like jumps")
           .range(0, 100)
+          .add("turn_calibration", &O::turn_calibration, "",
+               "Learn the odometry's turn slip (against turn rate and incline) from the gyro, and in an IMU outage "
+               "take it out of the odometry's turns and use the variance it left")
+          .add("turn_slip_prior_from_robot", &O::turn_slip_prior_from_robot, "",
+               "Start that fit from the robot profile's odometry turn_slip and incline_slip (worth about one turn of "
+               "data), so that an outage before the first turns is bridged too. Needs the base's real profile: off "
+               "by default")
           .add("initial_pose", &O::initial_pose, "m, m, rad", "Start of the published pose")
           .size(3)
           .range(-1e7, 1e7)

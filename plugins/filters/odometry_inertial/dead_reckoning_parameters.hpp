@@ -25,6 +25,8 @@ struct DeadReckoningOptions {
   double max_wait = 0.5;            // s
   double odometry_gap = 0.3;        // s
   double glitch_speed_factor = 0;   // see encoder_glitch_filter.hpp; 0: off
+  bool turn_calibration = true;     // see turn_slip_calibration.hpp
+  bool turn_slip_prior_from_robot = false;  // start it from the robot profile's turn and incline slip
   std::vector<double> initial_pose{0, 0, 0};  // m, m, rad
   std::string calibration_file;     // empty: none
 };

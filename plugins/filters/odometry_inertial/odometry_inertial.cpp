@@ -14,12 +14,17 @@
 #include "motion_model.hpp"
 #include "odometry_buffer.hpp"
 #include "tilt_buffer.hpp"
+#include "turn_slip_calibration.hpp"
 #include "wallslam/io/atomic_file.hpp"
 #include "wallslam/registry.hpp"
 
 namespace wallslam::filters {
 
 using namespace core;
+
+// The robot profile's turn slip weighs as much as about one turn (eight
+// intervals of 0.1 rad) of the gyro's evidence.
+constexpr double kTurnSlipPriorInformation = 0.1;
 
 class OdometryInertial : public Node {
  public:
@@ -54,6 +59,14 @@ class OdometryInertial : public Node {
     imu_timeout_us_ = static_cast<int64_t>(o.imu_timeout * 1e6);
     max_wait_us_ = static_cast<int64_t>(o.max_wait * 1e6);
     odometry_gap_s_ = o.odometry_gap;
+    turn_calibration_ = o.turn_calibration;
+    if (o.turn_slip_prior_from_robot) {
+      TurnSlipOptions slip;
+      const auto& odometry = ctx.robot().odometry;
+      slip.prior_slip = {0, odometry.turn_slip, odometry.incline_slip};
+      slip.prior_information = kTurnSlipPriorInformation;
+      turn_slip_ = TurnSlipCalibration(slip);
+    }
     glitches_ = EncoderGlitchFilter({ctx.robot().base.max_speed, o.glitch_speed_factor});
     pose_ = {o.initial_pose[0], o.initial_pose[1], o.initial_pose[2]};
     imu_wired_ = ctx.subscribes("imu");
@@ -95,6 +108,15 @@ class OdometryInertial : public Node {
     m.count("imu_outage_scans", imu_outage_scans_);
     m.count("odometry_gap_scans", gap_scans_);
     if (glitches_.jumps() > 0) m.set("encoder_glitch_removed_m", glitches_.removed_m());
+    if (outage_turns_corrected_ > 0) m.count("outage_scans_slip_corrected", outage_turns_corrected_);
+    if (turn_slip_.turns() > 0) {
+      const Eigen::Vector3d slip = turn_slip_.slip();
+      m.count("turn_slip.turns", turn_slip_.turns());
+      m.set("turn_slip.scale", slip(0));
+      m.set("turn_slip.per_rad_per_s", slip(1));
+      m.set("turn_slip.per_rad_incline", slip(2));
+      m.set("turn_slip.variance_per_rad", turn_slip_.variance_per_rad());
+    }
     if (scans_ > 0) m.set("mean_odometry_weight", weight_sum_ / double(scans_));
     if (imu_wired_ && !imu_seen()) m.count("imu_never_seen", 1);
     if (calibration_out_) {
@@ -239,6 +261,7 @@ class OdometryInertial : public Node {
     const double dt = (t - t0) * 1e-6;
     double var_distance = noise_.distance_per_m * std::abs(distance);
     double var_odometry = odometry_heading_variance(noise_, distance, dtheta_o);
+    const double odometry_turn_variance = var_odometry - noise_.odometry_per_m * std::abs(distance);
     // A gap is missing data: longer than the threshold and than a few of
     // the odometry's usual intervals (logs at a few hertz are not gaps).
     const double min_gap = std::max(odometry_gap_s_, 3.0 * odometry_interval_s_);
@@ -260,6 +283,16 @@ class OdometryInertial : public Node {
     const double var_inertial = inertial_variance(noise_, dt);
     const std::optional<double> dtheta_i =
         imu_unused() ? std::nullopt : inertial_increment(t0, t, &extrapolated);
+    const double pitch = 0.5 * (tilt0.pitch + tilt.pitch);
+    if (turn_calibration_ && dtheta_i) turn_slip_.add(dtheta_o, *dtheta_i, dt, pitch);
+    if (turn_calibration_ && !dtheta_i && imu_wired_ && imu_seen() && mode_ != HeadingSource::OdometryOnly &&
+        turn_slip_.ready()) {
+      // An outage: the odometry's turn without the slip the gyro showed, and
+      // the variance that correction left.
+      dtheta_o = turn_slip_.corrected(dtheta_o, dt, pitch);
+      if (const auto measured = turn_slip_.variance(dtheta_o)) var_odometry += *measured - odometry_turn_variance;
+      ++outage_turns_corrected_;
+    }
     FusedHeading h{dtheta_o, var_odometry, 1.0};
     if (dtheta_i) {
       if (mode_ == HeadingSource::Fused) h = fuse_heading(dtheta_o, var_odometry, *dtheta_i, var_inertial);
@@ -368,7 +401,9 @@ class OdometryInertial : public Node {
 
   geometry::Pose2 pose_;
   Eigen::Matrix3d pose_cov_ = Eigen::Matrix3d::Zero();
-  int64_t scans_ = 0, extrapolated_ = 0, imu_outage_scans_ = 0, gap_scans_ = 0;
+  int64_t scans_ = 0, extrapolated_ = 0, imu_outage_scans_ = 0, gap_scans_ = 0, outage_turns_corrected_ = 0;
+  bool turn_calibration_ = true;
+  TurnSlipCalibration turn_slip_;
   double weight_sum_ = 0;
   double odometry_interval_s_ = 0;  // running average of the intervals between readings
   EncoderGlitchFilter glitches_{{}};

@@ -9,6 +9,7 @@
 #include "wallslam/clock.hpp"
 #include "wallslam/mrpt/rawlog.hpp"
 #include "wallslam/registry.hpp"
+#include "stamp_regulariser.hpp"
 
 namespace wallslam::sources {
 
@@ -29,6 +30,7 @@ class RawlogPlayer : public SourceNode {
             "(for rawlogs with broken or compressed timestamps)")
         .range(0, 3600);
     s.param("max_records", 0, "", "Stop after this many rawlog records (0: all)").range(0, 1e15);
+    StampRegulariser::declare(s);
     s.publishes_port<msgs::laser_scan_t>("scan", "2-D laser scans");
     s.publishes_port<msgs::odometry_t>("odometry", "Wheel odometry (integrated from actions in the actions/sensory-frames format)");
     s.publishes_port<msgs::imu_t>("imu", "Inertial readings");
@@ -46,7 +48,8 @@ class RawlogPlayer : public SourceNode {
         sonar_(ctx.publisher<msgs::sonar_ring_t>("sonar")),
         landmarks_(ctx.publisher<msgs::landmark_observations_t>("landmarks")),
         retime_(ctx.params().get_double("retime_period")),
-        max_records_(static_cast<std::size_t>(ctx.params().get_int("max_records"))) {
+        max_records_(static_cast<std::size_t>(ctx.params().get_int("max_records"))),
+        stamps_(StampRegulariser::options_from(ctx.params())) {
     advance();
   }
 
@@ -69,6 +72,7 @@ class RawlogPlayer : public SourceNode {
   void finish() override {
     ctx_.metrics().count("records", static_cast<int64_t>(reader_.records_read()));
     ctx_.metrics().count("unsupported_objects", static_cast<int64_t>(reader_.unsupported()));
+    stamps_.report(ctx_.metrics());
   }
 
  private:
@@ -103,22 +107,23 @@ class RawlogPlayer : public SourceNode {
         next_.utime = kSimulationEpochUtime + seconds_to_utime(retime_ * static_cast<double>(next_.frame));
         std::visit([&](auto& m) { m.utime = next_.utime; }, next_.data);
       }
-      check_time_order(next_);
+      restamp(next_);
       has_next_ = true;
       return;
     }
   }
 
-  // Time going backwards within one sensor's stream is a fault. Across
-  // streams it is not: a scan is stamped when its sweep began and written
-  // after it ended, behind the IMU readings of the sweep.
-  void check_time_order(const mrpt_io::RawlogObservation& o) {
-    int64_t& last = last_utime_[{o.data.index(), o.label}];
-    if (last && o.utime < last)
-      ctx_.metrics().fault("time_backwards", "timestamps of '" + o.label + "' go backwards at rawlog record " +
-                                                 std::to_string(o.record) + " (by " +
-                                                 std::to_string((last - o.utime) / 1000) + " ms)");
-    last = std::max(last, o.utime);
+  // Each sensor's stream has its own clock: time going backwards within one
+  // is a fault, and stamps that jitter out of order are re-derived from its
+  // rate. Across streams order means nothing: a scan is stamped when its
+  // sweep began and written after it ended, behind the IMU readings of the
+  // sweep.
+  void restamp(mrpt_io::RawlogObservation& o) {
+    static const char* const kPorts[] = {"scan", "odometry", "imu", "sonar", "landmarks"};
+    const std::size_t kind = std::min(o.data.index(), std::size(kPorts) - 1);
+    const std::string stream = o.label.empty() ? kPorts[kind] : std::string(kPorts[kind]) + " '" + o.label + "'";
+    o.utime = stamps_.regularise(stream, o.utime, ctx_.metrics());
+    std::visit([&](auto& m) { m.utime = o.utime; }, o.data);
   }
 
   void publish(mrpt_io::RawlogObservation& o) {
@@ -154,7 +159,7 @@ class RawlogPlayer : public SourceNode {
   std::size_t max_records_;
   mrpt_io::RawlogObservation next_;
   bool has_next_ = false;
-  std::map<std::pair<std::size_t, std::string>, int64_t> last_utime_;  // per stream (kind, label)
+  StampRegulariser stamps_;
   int32_t scans_ = 0, odometry_count_ = 0;
 };
 

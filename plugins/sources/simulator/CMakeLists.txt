@@ -7,4 +7,4 @@ target_include_directories(wallslam_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT
 target_link_libraries(wallslam_sim PUBLIC wallslam::world PRIVATE wallslam::canvas)
 install(TARGETS wallslam_sim LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
-add_wallslam_plugin(simulator SOURCES simulator_plugin.cpp LIBRARIES wallslam::sim)
+add_wallslam_plugin(simulator SOURCES simulator_plugin.cpp LIBRARIES wallslam::sim wallslam::sources_common)

@@ -5,6 +5,7 @@
 
 #include "route.hpp"
 #include "simulation.hpp"
+#include "stamp_regulariser.hpp"
 #include "wallslam/clock.hpp"
 #include "wallslam/registry.hpp"
 #include "world_render.hpp"
@@ -31,6 +32,7 @@ class Simulator : public SourceNode {
         .range(0, 1e7);
     s.param("stamp_jitter", 0.0, "s", "Fault: 1-sigma noise on every timestamp").range(0, 10);
     s.param("stamp_backwards", 0.0, "", "Fault: probability a message is stamped before the previous one").range(0, 1);
+    StampRegulariser::declare(s);  // the robot's drivers: they stamp what the sensors give them
     s.param("encoder_glitch", 0.0, "", "Fault: probability an odometry reading jumps").range(0, 1);
     s.publishes_port<msgs::laser_scan_t>("scan", "Laser scans (stamped at acquisition, delivered after the latency)");
     s.publishes_port<msgs::odometry_t>("odometry", "Wheel odometry");
@@ -43,7 +45,7 @@ class Simulator : public SourceNode {
     return s;
   }
 
-  explicit Simulator(NodeContext& ctx) : ctx_(ctx) {
+  explicit Simulator(NodeContext& ctx) : ctx_(ctx), stamps_(StampRegulariser::options_from(ctx.params())) {
     const Params& p = ctx.params();
     if (p.get_string("world").empty()) throw InputError(SourceLocation("simulator"), "parameter 'world' is required");
     world_ = std::make_unique<world::World>(world::load_world(p.get_string("world")));
@@ -94,9 +96,20 @@ class Simulator : public SourceNode {
     auto sonar = ctx.publisher<msgs::sonar_ring_t>("sonar");
     auto truth = ctx.publisher<msgs::ground_truth_t>("ground_truth");
     auto status = ctx.publisher<msgs::sim_status_t>("status");
-    sink_.scan = [scan](const msgs::laser_scan_t& m) { scan.publish(m); };
-    sink_.odometry = [odometry](const msgs::odometry_t& m) { odometry.publish(m); };
-    sink_.imu = [imu](const msgs::imu_t& m) { imu.publish(m); };
+    // The sensors' stamps as the robot's drivers would hand them on; the
+    // ground truth is the simulation's own clock.
+    sink_.scan = [this, scan](msgs::laser_scan_t m) {
+      m.utime = stamps_.regularise("scan", m.utime, ctx_.metrics());
+      scan.publish(m);
+    };
+    sink_.odometry = [this, odometry](msgs::odometry_t m) {
+      m.utime = stamps_.regularise("odometry", m.utime, ctx_.metrics());
+      odometry.publish(m);
+    };
+    sink_.imu = [this, imu](msgs::imu_t m) {
+      m.utime = stamps_.regularise("imu", m.utime, ctx_.metrics());
+      imu.publish(m);
+    };
     sink_.sonar = [sonar](const msgs::sonar_ring_t& m) { sonar.publish(m); };
     sink_.ground_truth = [truth](const msgs::ground_truth_t& m) { truth.publish(m); };
     sink_.status = [status](const msgs::sim_status_t& m) { status.publish(m); };
@@ -146,6 +159,7 @@ class Simulator : public SourceNode {
     m.set("stuck_s", s.stuck_time);
     m.set("duration_s", sim_->now_us() * 1e-6);
     if (follower_) m.set("route_completed", follower_->done() ? 1.0 : 0.0);
+    stamps_.report(m);
   }
 
  private:
@@ -164,6 +178,7 @@ class Simulator : public SourceNode {
   std::unique_ptr<sim::Simulation> sim_;
   std::unique_ptr<sim::RouteFollower> follower_;
   sim::SensorSink sink_;
+  StampRegulariser stamps_;
   msgs::cmd_vel_t cmd_{};
   int64_t cmd_time_us_ = 0, duration_us_ = 0, cmd_timeout_us_ = 0;
   bool has_cmd_ = false, finished_ = false, explorer_done_ = false;
