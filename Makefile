@@ -3,7 +3,7 @@
 BUILD ?= build
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test test-sanitize fuzz demo install clean
+.PHONY: all deps configure build test test-sanitize fuzz bench demo install clean
 
 all: build
 
@@ -41,6 +41,13 @@ fuzz:
 	$(MAKE) configure BUILD=$(FUZZ_BUILD) CMAKE_FLAGS="-DWALLSLAM_FUZZ=ON -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo"
 	cmake --build $(FUZZ_BUILD) --target $(addprefix fuzz_,$(FUZZ_TARGETS))
 	./scripts/fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+
+# Every benchmark and the whole pipelines timed, into bench/results.json and
+# docs/performance.md (with its plots). Needs a quiet machine.
+bench:
+	./scripts/install-deps.sh --bench
+	$(MAKE) build
+	./scripts/bench.sh $(BUILD)
 
 demo: deps
 	$(MAKE) build

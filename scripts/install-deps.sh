@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages that building, testing and the demo need.
-# With --fuzz also clang and its libFuzzer runtime (for `make fuzz`).
+# With --fuzz also clang and its libFuzzer runtime (for `make fuzz`); with
+# --bench also matplotlib and GNU time (`make bench`).
 # Idempotent: packages already present are skipped, and apt is not touched
 # at all when nothing is missing. Run as root (or with sudo available).
 set -euo pipefail
@@ -32,6 +33,9 @@ PACKAGES=(
 )
 if [ "${1:-}" = "--fuzz" ]; then
   PACKAGES+=(clang libclang-rt-14-dev)
+fi
+if [ "${1:-}" = "--bench" ]; then
+  PACKAGES+=(python3-matplotlib time)
 fi
 
 missing=()

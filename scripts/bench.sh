@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The performance report: every benchmark in tests/bench/ (Google
+# Benchmark, JSON out) and the whole pipelines timed on the mock town drive
+# (in process from the simulator, and from its rawlog) and, when the shared
+# datasets are there, on a real log; then bench/results.json and
+# docs/performance.md with its plots, stamped with CPU and compiler.
+#   scripts/bench.sh [BUILD]        (default build; `make bench` builds Release first)
+# Timings need a quiet machine: nothing else should run meanwhile.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD="${1:-build}"
+OUT="${OUT:-bench}"
+DATASETS="${DATASETS:-../shared/datasets}"
+PYTHON="${PYTHON:-/usr/bin/python3}"
+CLI="$BUILD/bin/wallslam"
+[ -x "$CLI" ] || { echo "bench: $CLI not built (run make first)" >&2; exit 2; }
+
+rm -rf "$OUT/raw" "$OUT/runs"
+mkdir -p "$OUT/raw" "$OUT/runs"
+
+for b in "$BUILD"/bin/bench_*; do
+  name=$(basename "$b")
+  echo "bench: $name" >&2
+  "$b" --benchmark_format=json --benchmark_out="$OUT/raw/$name.json" --benchmark_out_format=json \
+    --benchmark_repetitions=3 --benchmark_report_aggregates_only=true > /dev/null
+done
+
+# Whole pipelines, each with its timing in metrics.json, and the process's
+# elapsed and CPU time and peak memory (GNU time).
+run_timed() {
+  local name="$1"; shift
+  echo "bench: pipeline $name" >&2
+  /usr/bin/time -f '%e %U %S %M' -o "$OUT/runs/$name.time" "$CLI" "$@" --out "$OUT/runs/$name" -q
+}
+run_timed slam_sim run share/pipelines/slam_sim.yaml
+"$CLI" simulate share/worlds/mock_town.yaml --route share/worlds/mock_town_route.yaml --seed 1 \
+  -o "$OUT/runs/mock_town.rawlog" -q
+run_timed slam_rawlog_mock_town run share/pipelines/slam_rawlog.yaml --var "RAWLOG=$OUT/runs/mock_town.rawlog"
+run_timed icp_rawlog_mock_town run share/pipelines/icp_rawlog.yaml --var "RAWLOG=$OUT/runs/mock_town.rawlog"
+real=$(ls "$DATASETS"/carmen/*.log.gz 2>/dev/null | head -n 1 || true)
+if [ -n "$real" ]; then
+  name=$(basename "$real" .log.gz)
+  "$CLI" import-carmen "$real" -o "$OUT/runs/$name.rawlog" --odometry-noise standard --seed 1 2> /dev/null
+  run_timed "slam_rawlog_$name" run share/pipelines/slam_rawlog.yaml --var "RAWLOG=$OUT/runs/$name.rawlog"
+  run_timed "icp_rawlog_$name" run share/pipelines/icp_rawlog.yaml --var "RAWLOG=$OUT/runs/$name.rawlog"
+fi
+
+"$PYTHON" scripts/bench_report.py --bench "$OUT" --build "$BUILD" --docs docs
