@@ -36,10 +36,11 @@ LineFit fit_line(const std::vector<Vec2>& points, double noise_floor) {
   f.line = Line::normalized(n.dot(c), std::atan2(n.y(), n.x()));
   double sum2 = 0, s_tt = 0;
   const double t_c = f.line.along(c);
+  const Vec2 normal = f.line.normal(), direction = f.line.direction();  // once, not per point
   for (const auto& p : points) {
-    const double d = f.line.distance(p);
+    const double d = normal.dot(p) - f.line.rho;
     sum2 += d * d;
-    const double t = f.line.along(p) - t_c;
+    const double t = direction.dot(p) - t_c;
     s_tt += t * t;
   }
   const double dof = std::max<std::size_t>(1, points.size() - 2);
