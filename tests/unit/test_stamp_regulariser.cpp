@@ -118,7 +118,9 @@ TEST(StampRegulariser, StampsGoingBackwardsAreCountedPerStreamAndTheJitterReport
   for (std::size_t i = 0; i < imu.stamped.size(); ++i) {
     if (i > 0 && imu.stamped[i] < *std::max_element(imu.stamped.begin(), imu.stamped.begin() + i)) ++backwards;
     stamps.regularise("imu", imu.stamped[i], metrics);
-    if (i % 20 == 0) EXPECT_EQ(stamps.regularise("scan", scan.stamped[i / 20], metrics), scan.stamped[i / 20]);
+    if (i % 20 == 0) {
+      EXPECT_EQ(stamps.regularise("scan", scan.stamped[i / 20], metrics), scan.stamped[i / 20]);
+    }
   }
   EXPECT_EQ(metrics.faults("time_backwards"), backwards);
   EXPECT_GT(backwards, 1000);

@@ -55,15 +55,18 @@ void StreamClock::update_moments(double z, double interval) {
 }
 
 void StreamClock::start_clock() {
-  // Least squares z_i = a + rate * i over the recent stamps (i = 0..n-1),
-  // read at the newest.
-  const double n = double(recent_.size());
+  // Least squares z_i = a + rate * i over the last `warmup` stamps
+  // (i = 0..n-1), read at the newest.
+  const std::size_t count = std::min(span_.size(), std::size_t(options_.warmup));
+  const auto first = span_.end() - static_cast<std::ptrdiff_t>(count);
+  const double n = double(count);
   double si = 0, sz = 0, sii = 0, siz = 0;
-  for (std::size_t i = 0; i < recent_.size(); ++i) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const double z = first[static_cast<std::ptrdiff_t>(i)];
     si += double(i);
-    sz += recent_[i];
+    sz += z;
     sii += double(i) * double(i);
-    siz += double(i) * recent_[i];
+    siz += double(i) * z;
   }
   const double denominator = n * sii - si * si;
   rate_ = (n * siz - si * sz) / denominator;
@@ -113,7 +116,6 @@ int64_t StreamClock::regularise(int64_t stamp) {
   if (gap) {
     // An outage: the clock restarts at the first reading after it.
     ++gaps_;
-    recent_.clear();
     span_.clear();
     clock_ = z;
     c_tt_ = measurement_variance();
@@ -126,14 +128,10 @@ int64_t StreamClock::regularise(int64_t stamp) {
   } else if (n_ > 1) {
     update_moments(z, interval);
   }
-  if (!engaged_) {
-    recent_.push_back(z);
-    if (recent_.size() > std::size_t(options_.warmup)) recent_.pop_front();
-    if (options_.enabled && intervals_ >= options_.warmup && recent_.size() >= std::size_t(options_.warmup) &&
-        disorder_ >= options_.min_disorder && jitter_s() > options_.engage_ratio * mean_) {
-      engaged_ = true;
-      start_clock();
-    }
+  if (!engaged_ && options_.enabled && intervals_ >= options_.warmup && span_.size() >= std::size_t(options_.warmup) &&
+      disorder_ >= options_.min_disorder && jitter_s() > options_.engage_ratio * mean_) {
+    engaged_ = true;
+    start_clock();
   }
   if (!engaged_) return stamp;
   const int64_t out = std::max(origin_ + static_cast<int64_t>(std::llround(clock_ * 1e6)), last_out_ + 1);

@@ -61,7 +61,7 @@ class StreamClock {
   double measurement_variance() const;
   double process_variance() const;
   bool is_gap(double interval) const;
-  void start_clock();               // from the line through the recent stamps
+  void start_clock();               // from the line through the last `warmup` stamps
   void advance_clock(double z);     // one reading: predict, and update unless it is off the clock
 
   StampRegulariserOptions options_;
@@ -71,8 +71,8 @@ class StreamClock {
   int64_t last_out_ = 0;
   double previous_ = 0;       // the previous raw stamp (s after origin)
   bool skip_interval_ = false;  // the previous reading was off the clock: its interval says nothing
-  std::deque<double> recent_;   // raw stamps since the last gap, up to `warmup` of them
-  std::deque<double> span_;     // the last kSpan + 1 stamps on the clock, for the long intervals
+  std::deque<double> span_;     // the last kSpan + 1 stamps on the clock since a gap: the long intervals, and
+                                // the first line of the clock
   // The intervals' moments (exponentially weighted): one interval's mean,
   // variance and lag-1 covariance, and the variance of kSpan together.
   double mean_ = 0, var_ = 0, lag1_ = 0, previous_deviation_ = 0, disorder_ = 0;

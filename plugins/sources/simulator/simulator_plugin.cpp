@@ -98,18 +98,9 @@ class Simulator : public SourceNode {
     auto status = ctx.publisher<msgs::sim_status_t>("status");
     // The sensors' stamps as the robot's drivers would hand them on; the
     // ground truth is the simulation's own clock.
-    sink_.scan = [this, scan](msgs::laser_scan_t m) {
-      m.utime = stamps_.regularise("scan", m.utime, ctx_.metrics());
-      scan.publish(m);
-    };
-    sink_.odometry = [this, odometry](msgs::odometry_t m) {
-      m.utime = stamps_.regularise("odometry", m.utime, ctx_.metrics());
-      odometry.publish(m);
-    };
-    sink_.imu = [this, imu](msgs::imu_t m) {
-      m.utime = stamps_.regularise("imu", m.utime, ctx_.metrics());
-      imu.publish(m);
-    };
+    sink_.scan = restamping(scan, "scan");
+    sink_.odometry = restamping(odometry, "odometry");
+    sink_.imu = restamping(imu, "imu");
     sink_.sonar = [sonar](const msgs::sonar_ring_t& m) { sonar.publish(m); };
     sink_.ground_truth = [truth](const msgs::ground_truth_t& m) { truth.publish(m); };
     sink_.status = [status](const msgs::sim_status_t& m) { status.publish(m); };
@@ -163,6 +154,15 @@ class Simulator : public SourceNode {
   }
 
  private:
+  // Publishes a sensor's messages with the stamps its driver gives them.
+  template <class Msg>
+  std::function<void(const Msg&)> restamping(Publisher<Msg> publisher, const char* stream) {
+    return [this, publisher, stream](Msg m) {
+      m.utime = stamps_.regularise(stream, m.utime, ctx_.metrics());
+      publisher.publish(m);
+    };
+  }
+
   void drive() {
     if (follower_) {
       const sim::Command c = follower_->command(sim_->pose(), sim_->now_us() * 1e-6);
