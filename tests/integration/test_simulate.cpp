@@ -99,3 +99,48 @@ TEST(Simulate, TheRawlogPipelinesScanMatchWaitsForATurnWithoutGyro) {
   EXPECT_EQ(odometry["inertial_heading"].get<int>(), 0);
   EXPECT_GT(odometry["matched"].get<int>(), 100);  // of 151 scans
 }
+
+TEST(Simulate, GeneratesACityAndItsRouteThatCanBeDriven) {
+  TempDir dir("simulate_city");
+  const auto made = run_cli({"simulate", "--generate-city", "300x250", "--buildings", "12", "--seed", "4", "-o",
+                             (dir / "town.yaml").string(), "-q"});
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  const std::string world = read_file(dir / "town.yaml");
+  EXPECT_NE(world.find("--generate-city 300x250 --buildings 12 --seed 4"), std::string::npos);
+  EXPECT_EQ(std::count(world.begin(), world.end(), '\n') > 20, true);
+  EXPECT_NE(read_file(dir / "town_route.yaml").find("world: town.yaml"), std::string::npos);
+  // The same command again writes the same bytes.
+  std::filesystem::create_directories(dir / "again");
+  ASSERT_EQ(run_cli({"simulate", "--generate-city", "300x250", "--buildings", "12", "--seed", "4", "-o",
+                     (dir / "again/town.yaml").string(), "-q"})
+                .exit_code,
+            0);
+  EXPECT_EQ(read_file(dir / "again/town.yaml"), world);
+  EXPECT_EQ(read_file(dir / "again/town_route.yaml"), read_file(dir / "town_route.yaml"));
+  // A drive through it: wall SLAM maps what it passes.
+  const auto run = run_cli({"run", (share_dir() / "pipelines/slam_sim.yaml").string(), "--var",
+                            "WORLD=" + (dir / "town.yaml").string(), "--var", "ROUTE=" + (dir / "town_route.yaml").string(),
+                            "--out", (dir / "run").string(), "--max-seconds", "240", "-q"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto eval = nlohmann::json::parse(read_file(dir / "run/map_eval.json"));
+  EXPECT_GT(eval["map_walls_on_survey"].get<int>(), 5);
+  EXPECT_GT(eval["map_coverage_in_range_frac"].get<double>(), 0.3);
+}
+
+TEST(Simulate, BadCityOptionsAreOneLineNamingTheOption) {
+  TempDir dir("simulate_city_bad");
+  const auto expect_error = [&](std::vector<std::string> args, const std::string& what) {
+    args.insert(args.begin(), "simulate");
+    args.insert(args.end(), {"-o", (dir / "c.yaml").string()});
+    const auto r = run_cli(args);
+    EXPECT_NE(r.exit_code, 0) << what;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+  };
+  expect_error({"--generate-city", "300by300"}, "--generate-city: expected WIDTHxHEIGHT in metres");
+  expect_error({"--generate-city", "300x"}, "expected WIDTHxHEIGHT");
+  expect_error({"--generate-city", "50x50"}, "100 m to 5000 m");
+  expect_error({"--generate-city", "300x300", "--buildings", "500"}, "--buildings must be 1 to");
+  expect_error({"--buildings", "5"}, "--buildings requires --generate-city");
+  EXPECT_FALSE(std::filesystem::exists(dir / "c.yaml"));
+}
