@@ -10,10 +10,12 @@
 
 #include "wallslam/error.hpp"
 #include "wallslam/geometry/angles.hpp"
+#include "wallslam/geometry/segment_grid.hpp"
 
 namespace wallslam::eval {
 
 using geometry::Segment;
+using geometry::SegmentGrid;
 using geometry::Vec2;
 
 namespace {
@@ -37,7 +39,7 @@ double line_angle_diff(const Vec2& u, const Vec2& v) {
 // 0 not at all (range, field of view, line of sight past the obstacles; the
 // wall's own building may end the ray at the point), 1 in view, 2 in view
 // and sampled densely enough to show a line.
-int view(const Vec2& p, const Vec2& along, const Eigen::Vector3d& pose, const std::vector<Segment>& obstacle_edges,
+int view(const Vec2& p, const Vec2& along, const Eigen::Vector3d& pose, const SegmentGrid& obstacle_edges,
          const SurveyOptions& o) {
   const Vec2 from = pose.head<2>();
   const Vec2 d = p - from;
@@ -45,12 +47,16 @@ int view(const Vec2& p, const Vec2& along, const Eigen::Vector3d& pose, const st
   if (r > o.max_range || r < 0.1) return 0;
   if (std::abs(geometry::angle_diff(std::atan2(d.y(), d.x()), pose.z())) > o.fov / 2) return 0;
   const Segment ray{from, from + d * ((r - 0.05) / r)};
-  for (const auto& e : obstacle_edges)
-    if (geometry::segments_intersect(ray, e)) return 0;
+  if (obstacle_edges.any_crossing(ray)) return 0;
   // Beams r * spacing apart across the ray land 1/sin(grazing) further apart on the wall.
   const double grazing = std::abs(geometry::cross(along.normalized(), d / r));
   return r * o.beam_spacing <= o.max_point_spacing * grazing ? 2 : 1;
 }
+
+// Cells of the grids the measures search: a few metres, what a query reaches.
+constexpr double kSurveyCell = 4.0;
+
+Vec2 corner(const Vec2& p, double r) { return p + Vec2(r, r); }
 
 }  // namespace
 
@@ -63,9 +69,12 @@ SurveyMetrics survey_metrics(const map::MapFile& map, const std::vector<Segment>
 std::vector<SurveySample> sample_survey(const std::vector<Segment>& survey,
                                         const std::vector<geometry::Polygon>& obstacles,
                                         const std::vector<Eigen::Vector3d>& path, const SurveyOptions& o) {
-  std::vector<Segment> edges;
+  std::vector<Segment> edges, viewpoints;
   for (const auto& poly : obstacles)
     for (const auto& e : geometry::polygon_edges(poly)) edges.push_back(e);
+  for (const auto& pose : path) viewpoints.push_back({pose.head<2>(), pose.head<2>()});
+  const SegmentGrid edge_grid(std::move(edges), kSurveyCell), view_grid(std::move(viewpoints), o.max_range / 2);
+  std::vector<std::uint32_t> near;
   std::vector<SurveySample> samples;
   for (std::size_t k = 0; k < survey.size(); ++k) {
     const Segment& s = survey[k];
@@ -74,7 +83,10 @@ std::vector<SurveySample> sample_survey(const std::vector<Segment>& survey,
     for (int i = 0; i < n; ++i) {
       const Vec2 p = s.a + (s.b - s.a) * ((i + 0.5) / n);
       int best = path.empty() ? 2 : 0;
-      for (std::size_t j = 0; j < path.size() && best < 2; ++j) best = std::max(best, view(p, s.b - s.a, path[j], edges, o));
+      // Viewpoints out of range see nothing: only those near are asked.
+      view_grid.candidates(corner(p, -o.max_range), corner(p, o.max_range), near);
+      for (std::size_t j = 0; j < near.size() && best < 2; ++j)
+        best = std::max(best, view(p, s.b - s.a, path[near[j]], edge_grid, o));
       samples.push_back({p, k, piece, best});
     }
   }
@@ -89,7 +101,11 @@ SurveyMetrics sampled_survey_metrics(const map::MapFile& map, const std::vector<
     if (!map.points[static_cast<std::size_t>(w.points[0])].landmark) walls.push_back({map.end(w, 0), map.end(w, 1)});
   m.map_walls = walls.size();
 
-  // Each map wall against the survey wall it lies on.
+  // Each map wall against the survey wall it lies on. A survey wall within
+  // match_distance of the wall's line on average, their extents
+  // overlapping, comes within twice that of the wall itself.
+  const SegmentGrid survey_grid(survey, kSurveyCell);
+  std::vector<std::uint32_t> near;
   std::vector<double> end_errors;
   for (std::size_t k = 0; k < map.walls.size(); ++k) {
     const auto& w = map.walls[k];
@@ -97,7 +113,10 @@ SurveyMetrics sampled_survey_metrics(const map::MapFile& map, const std::vector<
     if ((b - a).norm() < 1e-6) continue;
     const Segment* best = nullptr;
     double best_d = o.match_distance;
-    for (const auto& s : survey) {
+    survey_grid.candidates(corner(a.cwiseMin(b), -2 * o.match_distance), corner(a.cwiseMax(b), 2 * o.match_distance),
+                           near);
+    for (const std::uint32_t i : near) {
+      const Segment& s = survey[i];
       if (line_angle_diff(b - a, s.b - s.a) > o.match_angle) continue;
       const Vec2 u = (s.b - s.a).normalized(), n(-u.y(), u.x());
       const double da = std::abs(n.dot(a - s.a)), db = std::abs(n.dot(b - s.a));
@@ -123,16 +142,20 @@ SurveyMetrics sampled_survey_metrics(const map::MapFile& map, const std::vector<
   m.endpoint_err_p90 = quantile(end_errors, 0.9);
 
   // Coverage of the survey wall length the path could see.
+  const SegmentGrid wall_grid(walls, kSurveyCell);
   for (const auto& sample : samples) {
     if (sample.view == 0) continue;
     const Segment& s = survey[sample.wall];
     bool mapped = false;
-    for (const auto& w : walls)
+    wall_grid.candidates(corner(sample.p, -o.coverage_distance), corner(sample.p, o.coverage_distance), near);
+    for (const std::uint32_t i : near) {
+      const Segment& w = walls[i];
       if (geometry::point_segment_distance(sample.p, w) <= o.coverage_distance &&
           line_angle_diff(w.b - w.a, s.b - s.a) <= o.match_angle) {
         mapped = true;
         break;
       }
+    }
     m.in_range_length += sample.length;
     if (mapped) m.in_range_mapped += sample.length;
     if (sample.view < 2) continue;
@@ -168,16 +191,19 @@ struct FitSystem {
   double support = 0;
 };
 
-FitSystem fit_system(const std::vector<WallSample>& samples, const std::vector<Segment>& survey,
-                     const geometry::Pose2& motion, double gate, const SurveyOptions& o) {
+FitSystem fit_system(const std::vector<WallSample>& samples, const SegmentGrid& survey, const geometry::Pose2& motion,
+                     double gate, const SurveyOptions& o) {
   constexpr double kScale = 0.2;  // m
   FitSystem f;
+  std::vector<std::uint32_t> near;
   for (const auto& [p0, dir0] : samples) {
     const Vec2 p = motion.transform(p0);
     const Vec2 dir = Eigen::Rotation2Dd(motion.theta) * dir0;
     const Segment* best = nullptr;
     double best_d = gate;
-    for (const auto& s : survey) {
+    survey.candidates(corner(p, -gate), corner(p, gate), near);
+    for (const std::uint32_t i : near) {
+      const Segment& s = survey.segments()[i];
       if (line_angle_diff(dir, s.b - s.a) > o.match_angle) continue;
       const double d = geometry::point_segment_distance(p, s);
       if (d < best_d) {
@@ -205,8 +231,8 @@ double fit_gate(int iteration, const SurveyOptions& o) {
   return o.match_distance * (0.5 + 1.5 * (kFitIterations - 1 - iteration) / (kFitIterations - 1));
 }
 
-geometry::Pose2 fit_from(const std::vector<WallSample>& samples, const std::vector<Segment>& survey,
-                         geometry::Pose2 total, const SurveyOptions& o) {
+geometry::Pose2 fit_from(const std::vector<WallSample>& samples, const SegmentGrid& survey, geometry::Pose2 total,
+                         const SurveyOptions& o) {
   for (int it = 0; it < kFitIterations; ++it) {
     const FitSystem f = fit_system(samples, survey, total, fit_gate(it, o), o);
     if (f.matched < 3) break;
@@ -223,11 +249,12 @@ geometry::Pose2 align_map_to_survey(const map::MapFile& map, const std::vector<S
                                     const SurveyOptions& o, const std::optional<geometry::Pose2>& hint) {
   const std::vector<WallSample> samples = wall_samples(map, o.sample_step);
   if (samples.size() < 3 || survey.empty()) return {};
-  const geometry::Pose2 plain = fit_from(samples, survey, {}, o);
+  const SegmentGrid grid(survey, kSurveyCell);
+  const geometry::Pose2 plain = fit_from(samples, grid, {}, o);
   if (!hint) return plain;
-  const geometry::Pose2 hinted = fit_from(samples, survey, *hint, o);
+  const geometry::Pose2 hinted = fit_from(samples, grid, *hint, o);
   const auto support = [&](const geometry::Pose2& m) {
-    return fit_system(samples, survey, m, fit_gate(kFitIterations - 1, o), o).support;
+    return fit_system(samples, grid, m, fit_gate(kFitIterations - 1, o), o).support;
   };
   return support(hinted) > support(plain) ? hinted : plain;
 }

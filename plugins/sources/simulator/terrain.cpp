@@ -1,6 +1,7 @@
 #include "terrain.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -65,29 +66,45 @@ double ruts_height(const TerrainFeature& f, double x, double y) {
   return -f.depth * along * (std::exp(-a * a) + std::exp(-b * b));
 }
 
-double rough_height(const TerrainFeature& f, double x, double y) {
-  const double w = box_weight(f.region, f.edge, x, y);
-  if (w <= 0) return 0;
+// A rough feature's waves, drawn from its seed.
+struct Wave {
+  double k, cos_dir, sin_dir, phase;
+};
+constexpr int kWaves = 6;
+using Waves = std::array<Wave, kWaves>;
+
+Waves rough_waves(const TerrainFeature& f) {
   core::Rng rng(f.seed);
-  double h = 0;
-  constexpr int kWaves = 6;
-  for (int i = 0; i < kWaves; ++i) {
+  Waves waves{};
+  for (auto& wave : waves) {
     const double dir = rng.uniform(0, 2 * geometry::kPi);
     const double lambda = f.wavelength * rng.uniform(0.7, 1.4);
-    const double phase = rng.uniform(0, 2 * geometry::kPi);
-    const double k = 2 * geometry::kPi / lambda;
-    h += std::sin(k * (std::cos(dir) * x + std::sin(dir) * y) + phase);
+    wave.phase = rng.uniform(0, 2 * geometry::kPi);
+    wave.k = 2 * geometry::kPi / lambda;
+    wave.cos_dir = std::cos(dir);
+    wave.sin_dir = std::sin(dir);
   }
+  return waves;
+}
+
+double rough_height(const TerrainFeature& f, const Waves& waves, double x, double y) {
+  const double w = box_weight(f.region, f.edge, x, y);
+  if (w <= 0) return 0;
+  double h = 0;
+  for (const auto& wave : waves) h += std::sin(wave.k * (wave.cos_dir * x + wave.sin_dir * y) + wave.phase);
   return w * f.amplitude * h / std::sqrt(double(kWaves));
 }
 
-double feature_height(const TerrainFeature& f, double x, double y) {
+double feature_height(const TerrainFeature& f, const Waves& waves, double x, double y) {
   using K = TerrainFeature::Kind;
   switch (f.kind) {
     case K::Ramp: return ramp_height(f, x, y);
     case K::Hill: {
-      const double d2 = (Vec2(x, y) - f.center).squaredNorm();
-      return f.height * std::exp(-d2 / (2 * f.radius * f.radius));
+      // Beyond 20 radii the bump is below 1e-86 of its height, nothing a
+      // float sample holds: skipped, so a city's potholes cost what is near them.
+      const double d2 = (Vec2(x, y) - f.center).squaredNorm(), r2 = f.radius * f.radius;
+      if (d2 > 400 * r2) return 0;
+      return f.height * std::exp(-d2 / (2 * r2));
     }
     case K::Undulation: {
       const double w = box_weight(f.region, f.edge, x, y);
@@ -96,11 +113,31 @@ double feature_height(const TerrainFeature& f, double x, double y) {
              std::cos(2 * geometry::kPi * y / f.wavelength_y);
     }
     case K::Ruts: return ruts_height(f, x, y);
-    case K::Rough: return rough_height(f, x, y);
+    case K::Rough: return rough_height(f, waves, x, y);
     case K::Plane: return f.gradient.x() * x + f.gradient.y() * y;
   }
   return 0;
 }
+
+// A feature made ready to be sampled many times: its waves drawn once, and
+// the box outside which it is exactly zero (everywhere, for the features
+// felt everywhere).
+struct SampledFeature {
+  const TerrainFeature* feature;
+  Waves waves{};
+  Bounds reach{-1e300, -1e300, 1e300, 1e300};
+
+  explicit SampledFeature(const TerrainFeature& f) : feature(&f) {
+    using K = TerrainFeature::Kind;
+    if (f.kind == K::Rough) waves = rough_waves(f);
+    if (f.kind == K::Rough || f.kind == K::Undulation) reach = f.region;
+    if (f.kind == K::Hill) {
+      const double r = 20 * f.radius;
+      reach = {f.center.x() - r, f.center.y() - r, f.center.x() + r, f.center.y() + r};
+    }
+  }
+  double height(double x, double y) const { return feature_height(*feature, waves, x, y); }
+};
 
 struct CsvGrid {
   HeightGridSpec spec;
@@ -150,7 +187,7 @@ struct CsvGrid {
 
 double analytic_height(const std::vector<TerrainFeature>& features, double x, double y) {
   double h = 0;
-  for (const auto& f : features) h += feature_height(f, x, y);
+  for (const auto& f : features) h += SampledFeature(f).height(x, y);
   return h;
 }
 
@@ -165,15 +202,27 @@ Terrain::Terrain(const World& world) : res_(world.terrain_resolution) {
   for (const auto& g : world.height_grids) grids.emplace_back(g);
   flat_ = world.terrain.empty() && grids.empty();
   if (!flat_) {
-    // Rough features are sums of waves drawn from their seed; evaluate them
-    // per sample with the rest.
-    for (int iy = 0; iy < ny_; ++iy)
+    // Row by row, each feature added over the samples it reaches, in the
+    // features' order: the sums analytic_height() gives, at the cost of
+    // what is near each sample (a city's potholes are many and small).
+    std::vector<SampledFeature> sampled(world.terrain.begin(), world.terrain.end());
+    std::vector<double> row(static_cast<std::size_t>(nx_));
+    for (int iy = 0; iy < ny_; ++iy) {
+      const double y = y0_ + iy * res_;
+      std::fill(row.begin(), row.end(), 0.0);
+      for (const auto& f : sampled) {
+        if (y < f.reach.ymin || y > f.reach.ymax) continue;
+        const double last = nx_ - 1;
+        const int lo = static_cast<int>(std::clamp(std::floor((f.reach.xmin - x0_) / res_), 0.0, last));
+        const int hi = static_cast<int>(std::clamp(std::ceil((f.reach.xmax - x0_) / res_), 0.0, last));
+        for (int ix = lo; ix <= hi; ++ix) row[static_cast<std::size_t>(ix)] += f.height(x0_ + ix * res_, y);
+      }
       for (int ix = 0; ix < nx_; ++ix) {
-        const double x = x0_ + ix * res_, y = y0_ + iy * res_;
-        double h = analytic_height(world.terrain, x, y);
-        for (const auto& g : grids) h += g.at(x, y);
+        double h = row[static_cast<std::size_t>(ix)];
+        for (const auto& g : grids) h += g.at(x0_ + ix * res_, y);
         h_[static_cast<std::size_t>(iy) * nx_ + ix] = static_cast<float>(h);
       }
+    }
   }
   cnx_ = (nx_ + kCoarse - 2) / (kCoarse - 1);
   cny_ = (ny_ + kCoarse - 2) / (kCoarse - 1);
