@@ -73,7 +73,7 @@ nlohmann::ordered_json NodeMetrics::to_json() const {
   return j;
 }
 
-nlohmann::ordered_json NodeMetrics::timing_json() const {
+nlohmann::ordered_json NodeMetrics::timing_json(double input_seconds) const {
   const TimingSummary t = summarize_times(stage_seconds_);
   nlohmann::ordered_json j;
   j["calls"] = t.calls;
@@ -81,6 +81,13 @@ nlohmann::ordered_json NodeMetrics::timing_json() const {
   j["median_us"] = t.median * 1e6;
   j["p99_us"] = t.p99 * 1e6;
   j["max_us"] = t.max * 1e6;
+  if (input_seconds > 120 && stage_seconds_.size() >= 100) {
+    const auto n = std::max<std::ptrdiff_t>(
+        1, static_cast<std::ptrdiff_t>(static_cast<double>(stage_seconds_.size()) * 60 / input_seconds));
+    const auto& v = stage_seconds_;
+    j["p99_first_minute_us"] = summarize_times({v.begin(), v.begin() + n}).p99 * 1e6;
+    j["p99_last_minute_us"] = summarize_times({v.end() - n, v.end()}).p99 * 1e6;
+  }
   return j;
 }
 

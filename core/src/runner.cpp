@@ -422,7 +422,8 @@ void write_metrics(const fs::path& file, const PipelinePlan& plan, const std::ve
     nlohmann::ordered_json t;
     t["wall_s"] = report.wall_seconds;
     t["source_s"] = report.source_seconds;
-    for (const auto& i : nodes) t["stages"][i.plan->name] = i.metrics->timing_json();
+    const double input_seconds = utime_to_seconds(report.last_utime - report.first_utime);
+    for (const auto& i : nodes) t["stages"][i.plan->name] = i.metrics->timing_json(input_seconds);
     j["timing"] = t;
   }
   io::write_file_atomic(file, io::json_text(j) + "\n");

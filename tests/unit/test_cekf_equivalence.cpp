@@ -153,15 +153,17 @@ TEST(CekfEquivalence, SameAnswerAsTheEkfThroughAChainOfLocalMaps) {
   expect_equal_states(ekf, cekf);
 }
 
-TEST(CekfEquivalence, EquivalentForEachInitialisationAndWithGlobalUpdates) {
+TEST(CekfEquivalence, EquivalentForEachInitialisationAndWithMergesOfTheOldestMaps) {
   for (InitMethod init : {InitMethod::Paper, InitMethod::LargeVariance, InitMethod::Full}) {
     filters::EkfBackend ekf;
     filters::CekfOptions o;
     o.visible_map_max_points = 10;
-    o.max_chain_depth = 3;  // global updates along the way
+    o.max_chain_depth = 3;  // the oldest maps merged along the way
+    o.merge_work_per_step = 0;  // each merge at once
     filters::CekfBackend cekf(o);
     const DriveResult r = run(ekf, cekf, init, 500, 7);
-    EXPECT_GT(cekf.global_updates(), 1);
+    EXPECT_GT(cekf.merges(), 1);
+    EXPECT_LE(cekf.chain_depth(), 4);
     if (init == InitMethod::Paper) {
       // Dropping the new points' correlation with the rest of the map makes
       // the covariance indefinite (plugins/filters/ekf/README.md): updates get refused and
@@ -176,6 +178,24 @@ TEST(CekfEquivalence, EquivalentForEachInitialisationAndWithGlobalUpdates) {
       expect_equal_states(ekf, cekf);
     }
   }
+}
+
+TEST(CekfEquivalence, MergesSpreadOverManyStepsGiveTheSameAnswer) {
+  filters::EkfBackend ekf;
+  filters::CekfOptions o;
+  o.visible_map_max_points = 10;
+  o.max_chain_depth = 3;
+  o.merge_work_per_step = 1;  // one column of the map per prediction
+  filters::CekfBackend cekf(o);
+  const DriveResult r = run(ekf, cekf, InitMethod::Full, 600, 7);
+  EXPECT_GT(cekf.merges(), 1);
+  EXPECT_GT(cekf.merging_steps(), 10 * cekf.merges());
+  EXPECT_GT(cekf.chain_depth(), 3) << "the chain goes on growing while a merge is under way";
+  EXPECT_LT(r.max_pose_diff, 1e-9);
+  // The global update of the check comes in the middle of a merge.
+  EXPECT_TRUE(cekf.merging());
+  expect_equal_states(ekf, cekf);
+  EXPECT_FALSE(cekf.merging());
 }
 
 TEST(CekfEquivalence, UpdateCostDependsOnTheVisibleMapOnly) {

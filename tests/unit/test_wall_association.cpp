@@ -118,6 +118,37 @@ TEST(WallAssociation, AnUncertainPoseUsesOnlyWallsThatPinItTogether) {
   EXPECT_FALSE(slam.relocalising());
 }
 
+TEST(WallAssociation, WhereNothingPinsTheUncertainPoseMappingGoesOnAfterThePatience) {
+  WallSlamOptions o;
+  o.relocalise_patience_s = 10;
+  WallSlam slam = mapped(o);
+  slam.predict(stay(1200000, 2.0, 0.01));  // position sigma 2.8 m > relocalise_sigma
+  // New ground: walls nobody mapped, one each scan, a second apart.
+  int64_t t = 1200000;
+  const auto new_wall = [&](double x) {
+    slam.observe_walls(scan(t, {observe(kOrigin, {x, -2}, {x, 2}, -1, true)}));
+    t += 1000000;
+    slam.predict(stay(t, 0, 0));
+  };
+  for (int k = 0; k < 10; ++k) new_wall(-6 - k);
+  EXPECT_EQ(slam.walls().size(), 2u) << "held back while the patience lasts";
+  EXPECT_TRUE(slam.relocalising());
+  new_wall(-17);
+  new_wall(-18);
+  EXPECT_FALSE(slam.relocalising());
+  EXPECT_EQ(slam.stats().relocalise_given_up, 1);
+  EXPECT_EQ(slam.walls().size(), 3u) << "the first wall past the patience is mapped";
+  EXPECT_GT(slam.position_sigma(), o.relocalise_sigma);
+  // With no patience the guard holds for good.
+  o.relocalise_patience_s = 0;
+  WallSlam strict = mapped(o);
+  strict.predict(stay(1200000, 2.0, 0.01));
+  for (int k = 0; k < 30; ++k)
+    strict.observe_walls(scan(1200000 + k * 1000000, {observe(kOrigin, {-6.0 - k, -2}, {-6.0 - k, 2}, -1, true)}));
+  EXPECT_EQ(strict.walls().size(), 2u);
+  EXPECT_TRUE(strict.relocalising());
+}
+
 TEST(WallAssociation, AnOpenEndGrowsOnlyToWhatIsSeenContinuingTheWall) {
   const auto far_end = [](const WallSlam& slam) {
     const MapWall& w = slam.walls()[0];

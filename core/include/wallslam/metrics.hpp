@@ -49,7 +49,11 @@ class NodeMetrics {
   // {"counters":..., "values":..., "faults":...}; timing separately, since it
   // is the only part of a run that is not reproducible.
   nlohmann::ordered_json to_json() const;
-  nlohmann::ordered_json timing_json() const;
+  // Calls, total, median, p99 and max of the stage's times; over an input
+  // longer than two minutes also the p99 of the first and the last minute
+  // (the calls of each, taken as spread evenly over the input): whether a
+  // stage slows down as the map grows.
+  nlohmann::ordered_json timing_json(double input_seconds = 0) const;
 
  private:
   std::string node_;

@@ -12,9 +12,25 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 using MatrixXe = LongMatrix;
 
+namespace {
+
+// P_BB0 - P_BA0 Psi P_A0B' (B' a subset of B's columns, `right`): Psi P_A0B'
+// in long double, where Psi cancels most of its digits, and the large
+// product in double, where Eigen's blocked kernels make it cheap. Within
+// 1e-9 of the EKF as summing it all in long double was (CekfEquivalence).
+MatrixXd folded_covariance(const MatrixXd& p_bb0, const MatrixXd& p_a0b, const MatrixXd& right, const MatrixXe& psi) {
+  const MatrixXd psi_right = (psi * right.cast<long double>()).cast<double>();
+  MatrixXd p = p_bb0;
+  p.noalias() -= p_a0b.transpose() * psi_right;
+  return p;
+}
+
+}  // namespace
+
 void CekfBackend::reset(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov) {
   levels_.clear();
   top_.clear();
+  merge_.reset();
   Level vm;
   vm.x = pose;
   vm.p = cov;
@@ -35,6 +51,7 @@ void CekfBackend::predict(const Eigen::Vector3d& delta, const Eigen::Matrix3d& d
   // Phi = J Phi, J being the identity on the points.
   if (a.tracks) a.phi.topRows(3) = (s.j_pose * a.phi.topRows(3)).eval();
   ++steps_;
+  if (merge_) advance_merge(options_.merge_work_per_step);
 }
 
 filters::Vec2 CekfBackend::point(int id) const {
@@ -86,7 +103,7 @@ void CekfBackend::start_new_visible_map() {
   levels_.push_back(std::move(vm));
   ++visible_maps_;
   max_depth_seen_ = std::max(max_depth_seen_, chain_depth());
-  if (chain_depth() > options_.max_chain_depth) global_update();
+  if (chain_depth() > options_.max_chain_depth && !merge_) begin_merge();
 }
 
 MatrixXd CekfBackend::initial_rows(const Level& father, int id, const Level& level) const {
@@ -290,11 +307,9 @@ CekfBackend::Level CekfBackend::collapse() const {
       const Index fi = f.at.at(id);
       p_a0b.middleRows<2>(3 + 2 * static_cast<Index>(m)) = f.p(std::vector<Index>{fi, fi + 1}, b_idx);
     }
-    const MatrixXe p_a0b_e = p_a0b.cast<long double>();
-    const VectorXd x_b = f.x(b_idx) + (p_a0b_e.transpose() * l.info.theta()).cast<double>();
+    const VectorXd x_b = f.x(b_idx) + (p_a0b.cast<long double>().transpose() * l.info.theta()).cast<double>();
     const MatrixXd p_ab = l.phi * p_a0b;
-    const MatrixXd p_bb =
-        (f.p(b_idx, b_idx).cast<long double>() - p_a0b_e.transpose() * l.info.psi() * p_a0b_e).cast<double>();
+    const MatrixXd p_bb = folded_covariance(f.p(b_idx, b_idx), p_a0b, p_a0b, l.info.psi());
     Level next;
     next.members = l.members;
     next.members.insert(next.members.end(), b_ids.begin(), b_ids.end());
@@ -309,8 +324,75 @@ CekfBackend::Level CekfBackend::collapse() const {
   return f;
 }
 
+void CekfBackend::begin_merge() {
+  const Level& root = levels_[0];
+  Merge m;
+  m.son = levels_[1];
+  for (int id : root.members)
+    if (!m.son.at.count(id)) {
+      m.b_ids.push_back(id);
+      m.b_idx.push_back(root.at.at(id));
+      m.b_idx.push_back(root.at.at(id) + 1);
+    }
+  const Index na = m.son.size(), nb = static_cast<Index>(m.b_idx.size());
+  MatrixXd p_a0b = MatrixXd::Zero(na, nb);  // zero for the son's new points
+  p_a0b.topRows(3) = root.p(std::vector<Index>{0, 1, 2}, m.b_idx);
+  for (std::size_t k = 0; k < m.son.members.size(); ++k) {
+    const int id = m.son.members[k];
+    if (!m.son.from_father.count(id)) continue;
+    const Index fi = root.at.at(id);
+    p_a0b.middleRows<2>(3 + 2 * static_cast<Index>(k)) = root.p(std::vector<Index>{fi, fi + 1}, m.b_idx);
+  }
+  m.p_a0b = p_a0b;
+  m.psi_e = m.son.info.psi();
+  m.merged.members = m.son.members;
+  m.merged.members.insert(m.merged.members.end(), m.b_ids.begin(), m.b_ids.end());
+  for (std::size_t k = 0; k < m.merged.members.size(); ++k) m.merged.at[m.merged.members[k]] = 3 + 2 * static_cast<Index>(k);
+  m.merged.x.resize(na + nb);
+  m.merged.x << m.son.x, root.x(m.b_idx) + (p_a0b.cast<long double>().transpose() * m.son.info.theta()).cast<double>();
+  m.merged.p.resize(na + nb, na + nb);
+  m.merged.tracks = false;
+  merge_ = std::move(m);
+  ++merges_;
+  advance_merge(options_.merge_work_per_step);
+}
+
+void CekfBackend::advance_merge(double work) {
+  Merge& m = *merge_;
+  const Index na = m.son.size(), nb = static_cast<Index>(m.b_idx.size()), left = nb - m.done;
+  // A column of B costs its P_AB (na^2), Psi P_A0B (na^2) and P_BB (nb na).
+  const double per_column = 2.0 * double(na) * double(na) + double(nb) * double(na);
+  const Index w = work > 0 ? std::clamp(static_cast<Index>(work / per_column), Index(1), std::max(left, Index(1))) : left;
+  if (w > 0 && left > 0) {
+    const Index c0 = m.done;
+    const std::vector<Index> cols(m.b_idx.begin() + c0, m.b_idx.begin() + c0 + w);
+    const MatrixXd slice = m.p_a0b.middleCols(c0, w);
+    m.merged.p.block(0, na + c0, na, w) = m.son.phi * slice;
+    m.merged.p.block(na, na + c0, nb, w) = folded_covariance(levels_[0].p(m.b_idx, cols), m.p_a0b, slice, m.psi_e);
+    m.done += w;
+    ++merging_steps_;
+  }
+  if (m.done == nb) finish_merge();
+}
+
+void CekfBackend::finish_merge() {
+  Merge m = std::move(*merge_);
+  merge_.reset();
+  const Index na = m.son.size(), nb = static_cast<Index>(m.b_idx.size());
+  // P_BB came column slice by column slice, each from the same formula:
+  // symmetric to rounding, and not averaged here, which would touch all of
+  // it in one step.
+  m.merged.p.topLeftCorner(na, na) = m.son.p;
+  m.merged.p.bottomLeftCorner(nb, na) = m.merged.p.topRightCorner(na, nb).transpose();
+  levels_.erase(levels_.begin(), levels_.begin() + 2);
+  levels_.insert(levels_.begin(), std::move(m.merged));
+  for (auto& [id, level] : top_) level = level <= 1 ? 0 : level - 1;
+  if (chain_depth() > options_.max_chain_depth) begin_merge();
+}
+
 void CekfBackend::global_update() {
   ++global_updates_;
+  merge_.reset();  // the collapse does all of it
   if (levels_.size() == 1) return;
   Level full = collapse();
   full.tracks = false;

@@ -14,9 +14,12 @@
 // as if the point had been in A since the level began. A global update
 // collapses the chain, level by level, into the full state:
 //     X_B = X_B0 + P_BA0 theta,  P_AB = Phi P_A0B,  P_BB = P_BB0 - P_BA0 Psi P_A0B.
-// Per update the cost is that of A, whatever the size of the map.
+// Per update the cost is that of A, whatever the size of the map. A chain
+// grown too deep has its oldest two maps folded into one by that same step,
+// spread over the predictions that follow, so no step stops for it.
 
 #include <algorithm>
+#include <optional>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -27,7 +30,10 @@ namespace wallslam::filters {
 
 struct CekfOptions {
   int visible_map_max_points = 80;  // freeze the visible map beyond this many points
-  int max_chain_depth = 12;         // local maps below the visible map before a global update
+  int max_chain_depth = 12;         // local maps below the visible map before the oldest two are merged
+  // Multiply-adds of that merge done per prediction, so that no step pays
+  // for all of it (0: the whole merge in the step that needs it).
+  double merge_work_per_step = 3e7;
 };
 
 class CekfBackend : public filters::FilterBackend {
@@ -69,6 +75,9 @@ class CekfBackend : public filters::FilterBackend {
   int moved_up() const { return moved_up_; }
   int max_chain_depth_seen() const { return max_depth_seen_; }
   int visible_maps_started() const { return visible_maps_; }
+  int merges() const { return merges_; }
+  int merging_steps() const { return merging_steps_; }  // predictions that did part of a merge
+  bool merging() const { return merge_.has_value(); }
 
  private:
   struct Level {
@@ -102,11 +111,30 @@ class CekfBackend : public filters::FilterBackend {
   // The whole state at the current time, from the chain (the global update).
   Level collapse() const;
 
+  // The oldest two maps folded into one: the first step of the collapse,
+  // done a slice of B's columns per prediction while the chain goes on.
+  // The fold is of the maps as they were when it began; the root does not
+  // change meanwhile, and the son is copied (move-ups may still extend it:
+  // what they bring is in the fold's B already).
+  struct Merge {
+    Level son;
+    std::vector<int> b_ids;      // root members the son does not hold
+    std::vector<Eigen::Index> b_idx;  // their states in the root
+    Eigen::MatrixXd p_a0b;       // P_{A0,B}: the son's states at its start against B
+    LongMatrix psi_e;            // the son's Psi, both triangles
+    Level merged;                // x complete; p filled column slice by slice
+    Eigen::Index done = 0;       // B's columns finished
+  };
+  void begin_merge();
+  void advance_merge(double work);
+  void finish_merge();
+
   CekfOptions options_;
   std::vector<Level> levels_;            // oldest first; the last is the visible map
   std::unordered_map<int, std::size_t> top_;  // point id -> highest level holding it
   int next_id_ = 0;
-  int global_updates_ = 0, moved_up_ = 0, max_depth_seen_ = 0, visible_maps_ = 1;
+  std::optional<Merge> merge_;
+  int global_updates_ = 0, moved_up_ = 0, max_depth_seen_ = 0, visible_maps_ = 1, merges_ = 0, merging_steps_ = 0;
   long steps_ = 0;
 };
 

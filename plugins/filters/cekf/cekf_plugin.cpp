@@ -12,9 +12,10 @@ struct CekfNodeOptions {
   // Two points per wall, the shared corners notwithstanding.
   int visible_map_max_walls = CekfOptions{}.visible_map_max_points / 2;
   int max_chain_depth = CekfOptions{}.max_chain_depth;
+  double merge_work_per_step = CekfOptions{}.merge_work_per_step;
   double global_update_period = 0;  // s; 0: never on a timer
 
-  CekfOptions backend() const { return {2 * visible_map_max_walls, max_chain_depth}; }
+  CekfOptions backend() const { return {2 * visible_map_max_walls, max_chain_depth, merge_work_per_step}; }
 };
 
 const core::ParamTable<CekfNodeOptions>& cekf_params() {
@@ -24,8 +25,12 @@ const core::ParamTable<CekfNodeOptions>& cekf_params() {
           .add("visible_map_max_walls", &C::visible_map_max_walls, "walls",
                "Begin a new visible map when it holds this many walls' points")
           .range(1, 1e5)
-          .add("max_chain_depth", &C::max_chain_depth, "maps", "Local maps below the visible map before a global update")
+          .add("max_chain_depth", &C::max_chain_depth, "maps",
+               "Local maps below the visible map before the oldest two are merged")
           .range(1, 1000)
+          .add("merge_work_per_step", &C::merge_work_per_step, "multiply-adds",
+               "Of that merge, done per prediction (0: all in the step that needs it)")
+          .range(0, 1e15)
           .add("global_update_period", &C::global_update_period, "s",
                "Also do a global update this often (0: never on a timer)")
           .range(0, 1e6);
@@ -64,6 +69,8 @@ class CekfNode : public filters::SlamNode {
     m.count("moved_up", b.moved_up());
     m.count("max_chain_depth", b.max_chain_depth_seen());
     m.count("visible_maps", b.visible_maps_started());
+    m.count("merges", b.merges());
+    m.count("merging_steps", b.merging_steps());
   }
 
   int64_t period_us_ = 0, last_global_ = -1;

@@ -19,7 +19,8 @@ std::optional<std::string> SlamHealth::after_scan(const ScanOutcome& scan, doubl
   char text[400];
   std::snprintf(text, sizeof text,
                 "lost track at %.1f s (scan %lld): position sigma %.2f m > relocalise_sigma %.2f m; new walls held "
-                "back and single-direction matches ignored, dead reckoning until two walls at an angle pin the pose",
+                "back and single-direction matches ignored, dead reckoning until two walls at an angle pin the pose "
+                "(for relocalise_patience_s at most)",
                 (scan.utime - first_utime_) * 1e-6, static_cast<long long>(scans_), scan.position_sigma,
                 relocalise_sigma);
   return std::string(text);

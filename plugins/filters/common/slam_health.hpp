@@ -46,6 +46,8 @@ class SlamHealth {
   int64_t localised_scans() const { return localised_; }
   int64_t relocalising_scans() const { return relocalising_; }
   int64_t relocalising_episodes() const { return episodes_; }
+  // Seconds of input from the first scan to `utime`.
+  double seconds_since_start(int64_t utime) const { return first_utime_ < 0 ? 0.0 : (utime - first_utime_) * 1e-6; }
 
   // Counters, faults and (when the walls hardly ever updated the pose) the
   // failure of the run.

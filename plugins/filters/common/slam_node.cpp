@@ -154,6 +154,15 @@ void SlamNode::judge_scan(int64_t utime) {
   scan.position_sigma = slam_->position_sigma();
   updates_ = updates;
   if (auto lost = health_.after_scan(scan, slam_->options().relocalise_sigma)) ctx_.metrics().fault("lost_track", *lost);
+  if (st.relocalise_given_up > given_up_reported_) {
+    given_up_reported_ = st.relocalise_given_up;
+    char text[300];
+    std::snprintf(text, sizeof text,
+                  "nothing in the map pinned the pose for %.0f s (to %.1f s of input; position sigma %.2f m): mapping "
+                  "goes on from the uncertain pose",
+                  slam_->options().relocalise_patience_s, health_.seconds_since_start(utime), scan.position_sigma);
+    ctx_.metrics().fault("relocalise_gave_up", text);
+  }
 }
 
 void SlamNode::global_update(const std::string& reason) {
@@ -193,6 +202,7 @@ void SlamNode::finish() {
   m.count("joint_rejections", st.joint_rejections);
   m.count("unsupported_scans", st.unsupported_scans);
   m.count("walls_held_back", st.walls_held_back);
+  m.count("relocalise_given_up", st.relocalise_given_up);
   m.count("skipped_observations", st.skipped);
   m.count("extended_ends", st.extended_ends);
   m.count("failed_updates", st.failed_updates);

@@ -52,6 +52,9 @@ const core::ParamTable<WallSlamOptions>& wall_slam_params() {
           .add("relocalise_min_angle_deg", &O::relocalise_min_angle_deg, "deg",
                "The angle between the two walls that pin an uncertain pose")
           .range(0, 90)
+          .add("relocalise_patience_s", &O::relocalise_patience_s, "s",
+               "Relocalising this long, mapping goes on from the uncertain pose (0: never)")
+          .range(0, 1e6)
           .add("prior_range", &O::prior_range, "m", "Map walls within this distance go into the prior")
           .range(0, 1000)
           .add("lost_sigma", &O::lost_sigma, "m", "Position sigma beyond which the pose is reported lost")

@@ -128,7 +128,23 @@ void WallSlam::check_joint_compatibility(const std::vector<Observation>& obs, st
   }
 }
 
-bool WallSlam::relocalising() const { return position_sigma() > options_.relocalise_sigma; }
+bool WallSlam::relocalising() const {
+  return position_sigma() > options_.relocalise_sigma && !relocalise_given_up_;
+}
+
+void WallSlam::track_relocalisation() {
+  if (position_sigma() <= options_.relocalise_sigma) {
+    relocalising_since_ = -1;
+    relocalise_given_up_ = false;
+    return;
+  }
+  if (relocalise_given_up_ || options_.relocalise_patience_s <= 0) return;
+  if (relocalising_since_ < 0) relocalising_since_ = utime_;
+  if (static_cast<double>(utime_ - relocalising_since_) > options_.relocalise_patience_s * 1e6) {
+    relocalise_given_up_ = true;
+    ++stats_.relocalise_given_up;
+  }
+}
 
 void WallSlam::require_support(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions) {
   if (!relocalising()) return;

@@ -82,6 +82,7 @@ void WallSlam::observe_walls(const msgs::wall_observations_t& scan) {
   std::vector<Observation> obs;
   for (const auto& w : scan.walls) obs.push_back(prepare(w, g));
 
+  track_relocalisation();
   std::vector<WallDecision> decisions;
   if (replay_) {
     decisions = index < replay_->size() ? (*replay_)[index] : std::vector<WallDecision>(obs.size());

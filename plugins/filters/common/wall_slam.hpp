@@ -56,6 +56,10 @@ struct WallSlamOptions {
   // `relocalise_min_angle_deg` apart, which pin the pose together.
   double relocalise_sigma = 1.0;
   double relocalise_min_angle_deg = 30.0;
+  // Seconds of data spent so before mapping goes on from the uncertain pose
+  // (0: never): where nothing mapped can pin the pose (a long street seen
+  // for the first time), holding new walls back would stop the map for good.
+  double relocalise_patience_s = 30.0;
   double prior_range = 45.0;         // m: walls sent in the prior
   double lost_sigma = 5.0;           // m: position sigma beyond which the pose is "lost"
   // Buildings are mostly rectangular: a new wall within this angle of
@@ -106,7 +110,7 @@ struct WallSlamStats {
   int64_t scans = 0, predictions = 0;
   int64_t wall_updates = 0, endpoint_updates = 0, walls_added = 0, corners_shared = 0;
   int64_t gate_rejections = 0, regate_rejections = 0, ambiguous = 0, joint_rejections = 0, unsupported_scans = 0,
-          walls_held_back = 0, skipped = 0, extended_ends = 0, failed_updates = 0;
+          walls_held_back = 0, skipped = 0, extended_ends = 0, failed_updates = 0, relocalise_given_up = 0;
   int64_t landmark_updates = 0, landmarks_added = 0;
   // Normalised innovation squared of the accepted wall updates (2 dof; its
   // mean is 2 when the filter's covariances are right).
@@ -143,7 +147,8 @@ class WallSlam {
   bool lost() const;
   // m: sqrt of the position variance's trace.
   double position_sigma() const;
-  // The pose is too uncertain to tell one wall from another (relocalise_sigma).
+  // The pose is too uncertain to tell one wall from another (relocalise_sigma),
+  // and relocalise_patience_s has not run out.
   bool relocalising() const;
 
  private:
@@ -178,6 +183,9 @@ class WallSlam {
   WallDecision associate(const Observation& o, const std::vector<char>& taken);
   void check_joint_compatibility(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions);
   void require_support(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions);
+  // Counts the time spent relocalising; past relocalise_patience_s the guard
+  // stands down until the pose is confident again.
+  void track_relocalisation();
   void update_wall(MapWall& w, const Observation& o);
   void update_endpoints(MapWall& w, const Observation& o);
   void extend_ends(MapWall& w, const Observation& o);
@@ -209,6 +217,8 @@ class WallSlam {
   const DecisionLog* replay_ = nullptr;
   UpdateTrace trace_;
   int64_t utime_ = 0;  // of the scan being processed
+  int64_t relocalising_since_ = -1;  // utime, or -1 while the pose is confident
+  bool relocalise_given_up_ = false;
   void trace(char kind, int feature, const Eigen::VectorXd& nu, const Eigen::MatrixXd& s, bool accepted) const;
 };
 
