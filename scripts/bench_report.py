@@ -109,6 +109,13 @@ def pipelines(runs):
             "source_s": m.get("timing", {}).get("source_s"),
             "stages": m.get("timing", {}).get("stages", {}),
         }
+        slam = m.get("nodes", {}).get("slam", {}).get("counters", {})
+        if "walls" in slam:
+            entry["map_walls"] = slam["walls"]
+        entry["interrupted"] = m.get("interrupted", False)
+        ate_file = runs / name / "ate.json"
+        if ate_file.exists():
+            entry["ate_rmse_m"] = json.loads(ate_file.read_text()).get("ate_rmse_m")
         time_file = runs / f"{name}.time"
         if time_file.exists():
             fields = time_file.read_text().split()[-4:]
@@ -118,6 +125,48 @@ def pipelines(runs):
                 entry["process_real_time_factor"] = entry["sim_duration_s"] / max(1e-9, elapsed)
         out[name] = entry
     return out
+
+
+def apps(runs):
+    """MRPT's icp-slam application, timed on the rawlog of a wallslam run (icp_slam_app_X beside slam_rawlog_X)."""
+    out = {}
+    for time_file in sorted(runs.glob("*.app.time")):
+        name = time_file.name[: -len(".app.time")]
+        elapsed, user, system, rss_kb = (float(x) for x in time_file.read_text().split()[-4:])
+        out[name] = {"input": name[len("icp_slam_app_"):], "process_elapsed_s": elapsed,
+                     "process_cpu_s": user + system, "peak_rss_mb": rss_kb / 1024}
+    return out
+
+
+def app_section(results):
+    rows = []
+    for name, app in results.get("apps", {}).items():
+        ours = results["pipelines"].get(f"slam_rawlog_{app['input']}")
+        if not ours or not ours.get("process_cpu_s"):
+            continue
+        rows.append(f"| {app['input']} | {fmt(ours['process_elapsed_s'], 2)} / {fmt(ours['process_cpu_s'], 2)} / "
+                    f"{fmt(ours['peak_rss_mb'], 0)} | {fmt(app['process_elapsed_s'], 2)} / "
+                    f"{fmt(app['process_cpu_s'], 2)} / {fmt(app['peak_rss_mb'], 0)} | "
+                    f"{app['process_cpu_s'] / ours['process_cpu_s']:,.1f}× |")
+    if not rows:
+        return []
+    return ["", "## Against MRPT's icp-slam application", "",
+            "The same rawlog through the whole `slam_rawlog.yaml` process (3-D outputs on) and through MRPT's",
+            "`icp-slam` application with its classic demo settings (no windows, no 3-D scene):", "",
+            "| rawlog | slam_rawlog.yaml: elapsed / CPU (s) / peak RSS (MB) | icp-slam app: elapsed / CPU (s) / peak RSS (MB) | CPU ratio |",
+            "| --- | --- | --- | --- |"] + rows
+
+
+def app_targets(results):
+    rows = []
+    for name, app in results.get("apps", {}).items():
+        ours = results["pipelines"].get(f"slam_rawlog_{app['input']}")
+        if ours and ours.get("process_cpu_s"):
+            ratio = app["process_cpu_s"] / ours["process_cpu_s"]
+            rows.append({"target": f"≥ 10× less CPU than MRPT's icp-slam app ({app['input']} rawlog, whole process)",
+                         "measured": f"{ratio:,.1f}× ({fmt(ours['process_cpu_s'], 2)} s against "
+                                     f"{fmt(app['process_cpu_s'], 2)} s)", "met": ratio >= 10})
+    return rows
 
 
 def scan_update_plot(rows, path):
@@ -238,12 +287,69 @@ def markdown(results, plots):
         for stage, t in sorted(p["stages"].items(), key=lambda kv: -kv[1].get("total_s", 0)):
             lines.append(f"| {stage} | {t.get('calls', 0)} | {fmt(t.get('total_s'), 3)} | {fmt(t.get('median_us'))} | "
                          f"{fmt(t.get('p99_us'))} | {fmt(t.get('max_us'))} |")
+    lines += app_section(results)
+    lines += city_section(results)
     lines += ["", "## Targets", "", "| target | measured | met |", "| --- | --- | --- |"]
     for row in results["targets"]:
         lines.append(f"| {row['target']} | {row['measured']} | {'yes' if row['met'] else 'no'} |")
-    lines += ["", "Not measured here yet: the 1 km² city drive (no generator yet), the scan-time bound under a",
-              "deep chain in the loop, and MRPT's own `icp-slam` application side by side.", ""]
+    lines += [""]
     return "\n".join(lines)
+
+
+def scan_update_us(results, family, walls):
+    for r in results["benchmarks"]:
+        if r["name"] == f"{family}/{walls}":
+            return r["cpu_us"]
+    return None
+
+
+def city_section(results):
+    city = results["pipelines"].get("city_1km")
+    if not city:
+        return []
+    slam = city["stages"].get("slam", {})
+    ekf, cekf = scan_update_us(results, "BM_ScanUpdate_Ekf", 5000), scan_update_us(results, "BM_ScanUpdate_Cekf", 5000)
+    lines = [
+        "",
+        "## The 1 km city",
+        "",
+        "`share/worlds/city_1km.yaml` (450 buildings) and its 25.2 km route through `slam_sim.yaml` with the",
+        "compressed EKF, the 3-D outputs on, in one process (the simulator included):",
+        "",
+        "| input (s) | elapsed (s) | real-time factor | peak RSS (MB) | map walls | ATE (se2) | SLAM p99 first / last minute | SLAM max |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- |",
+        f"| {fmt(city.get('sim_duration_s'), 0)} | {fmt(city.get('process_elapsed_s'), 1)} | "
+        f"{fmt(city.get('process_real_time_factor'), 0)}× | {fmt(city.get('peak_rss_mb'), 0)} | "
+        f"{city.get('map_walls', '-')} | {fmt(city.get('ate_rmse_m'), 2)} m | "
+        f"{fmt(slam.get('p99_first_minute_us'))} / {fmt(slam.get('p99_last_minute_us'))} µs | "
+        f"{fmt((slam.get('max_us') or 0) / 1e3, 1)} ms |",
+        "",
+    ]
+    if ekf and cekf:
+        lines += [f"At 5,000 walls (`bench_filters`) a scan costs the EKF {ekf / 1e3:,.1f} ms and the compressed EKF "
+                  f"{cekf:,.1f} µs: {ekf / cekf:,.0f}× more.", ""]
+    return lines
+
+
+def city_targets(results):
+    city = results["pipelines"].get("city_1km")
+    if not city:
+        return []
+    slam = city["stages"].get("slam", {})
+    first, last, worst = slam.get("p99_first_minute_us"), slam.get("p99_last_minute_us"), slam.get("max_us")
+    walls, rtf = city.get("map_walls"), city.get("process_real_time_factor")
+    return [
+        {"target": "city_1km: the drive completes", "measured": "interrupted" if city.get("interrupted") else "completed",
+         "met": not city.get("interrupted")},
+        {"target": "city_1km: ≥ 2,000 walls in the final map", "measured": f"{walls}", "met": bool(walls and walls >= 2000)},
+        {"target": "city_1km: SLAM p99 of the last minute ≤ 2× the first's",
+         "measured": f"{fmt(last)} µs against {fmt(first)} µs",
+         "met": bool(first and last is not None and last <= 2 * first)},
+        {"target": "city_1km: no scan's SLAM over 100 ms", "measured": f"{fmt((worst or 0) / 1e3, 1)} ms",
+         "met": bool(worst is not None and worst <= 1e5)},
+        {"target": "city_1km: whole process ≥ 200× real time", "measured": f"{fmt(rtf, 0)}×",
+         "met": bool(rtf and rtf >= 200)},
+    ]
 
 
 def targets(results):
@@ -268,7 +374,7 @@ def targets(results):
     for w in walls:
         rows.append({"target": f"walls ≤ {TARGETS['walls_us']} µs per 181-beam scan ({w['name']})",
                      "measured": f"{w['cpu_us']:.1f} µs", "met": w["cpu_us"] <= TARGETS["walls_us"]})
-    return rows
+    return rows + app_targets(results) + city_targets(results)
 
 
 def main():
@@ -288,6 +394,7 @@ def main():
                     "date": datetime.date.today().isoformat()},
         "benchmarks": rows,
         "pipelines": pipelines(bench / "runs"),
+        "apps": apps(bench / "runs"),
     }
     results["targets"] = targets(results)
     (bench / "results.json").write_text(json.dumps(results, indent=2) + "\n")

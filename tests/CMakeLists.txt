@@ -54,7 +54,8 @@ foreach(src IN LISTS BENCHMARKS)
     wallslam::dead_reckoning wallslam::ekf wallslam::cekf wallslam_bench_support benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE ${TEST_DEFINITIONS})
   # Benchmarks run in full by hand; the suite only checks they start and finish.
-  add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.001 --benchmark_filter=.)
+  # Every benchmark once, but the city-sized maps (`/5000`): their memory is for `make bench`.
+  add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.001 --benchmark_filter=-/5000$)
   set_tests_properties(${name}_smoke PROPERTIES TIMEOUT 300 LABELS bench)
 endforeach()
 

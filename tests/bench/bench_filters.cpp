@@ -1,5 +1,5 @@
 // What a scan update costs the EKF and the compressed EKF as the map grows
-// (50 to 2,000 walls), and what a global update and a single-feature move-up
+// (50 to 5,000 walls), and what a global update and a single-feature move-up
 // cost at chain depths 1, 3 and 10.
 //
 // The map: buildings of 10 walls each, their corners shared (a wall is a
@@ -157,8 +157,10 @@ void BM_MoveUp(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_ScanUpdate_Ekf)->Arg(50)->Arg(200)->Arg(1000)->Arg(2000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ScanUpdate_Cekf)->Arg(50)->Arg(200)->Arg(1000)->Arg(2000)->Unit(benchmark::kMicrosecond);
+// 5,000 walls: the map size a drive through the 1 km city ends with (the
+// EKF's covariance alone is 800 MB there; the smoke test leaves it out).
+BENCHMARK(BM_ScanUpdate_Ekf)->Arg(50)->Arg(200)->Arg(1000)->Arg(2000)->Arg(5000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ScanUpdate_Cekf)->Arg(50)->Arg(200)->Arg(1000)->Arg(2000)->Arg(5000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_GlobalUpdate)->Args({1000, 1})->Args({1000, 3})->Args({1000, 10})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MoveUp)->Args({1000, 1})->Args({1000, 3})->Args({1000, 10})->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

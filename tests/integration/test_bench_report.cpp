@@ -95,3 +95,39 @@ TEST(BenchReport, NoMeasurementsIsAnErrorNotAnEmptyPage) {
   EXPECT_NE(r.err.find("no benchmark results"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "docs/performance.md"));
 }
+
+TEST(BenchReport, JudgesTheCityDrive) {
+  TempDir dir("bench_report_city");
+  write_fixture(dir);
+  write_file(dir / "bench/raw/bench_filters.json",
+             R"({"benchmarks": [)" + aggregates("BM_ScanUpdate_Ekf/5000", 1, 2, "s") + "," +
+                 aggregates("BM_ScanUpdate_Cekf/5000", 1, 40, "us") + "]}");
+  // 25,000 s of input in 250 s (100x), 2,400 walls, the SLAM stage's p99 from 80 us to 9 ms, at worst 60 ms.
+  write_file(dir / "bench/runs/city_1km/metrics.json", R"({"pipeline": "slam_sim.yaml", "sim_duration_s": 25000,
+    "interrupted": false, "nodes": {"slam": {"counters": {"walls": 2400}}},
+    "timing": {"wall_s": 250, "stages": {"slam": {"calls": 100, "total_s": 50, "median_us": 1, "p99_us": 9000,
+      "max_us": 60000, "p99_first_minute_us": 80, "p99_last_minute_us": 9000}}}})");
+  write_file(dir / "bench/runs/city_1km/ate.json", R"({"ate_rmse_m": 0.9})");
+  write_file(dir / "bench/runs/city_1km.time", "250.0 240.0 5.0 3145728\n");
+  // MRPT's icp-slam app on the mock town rawlog: 40 s of CPU against the pipeline's 4 s.
+  write_file(dir / "bench/runs/icp_slam_app_mock_town.app.time", "41.0 39.0 1.0 51200\n");
+  const auto r = run_shell("/usr/bin/python3 '" + (source_dir() / "scripts/bench_report.py").string() + "' --bench '" +
+                           (dir / "bench").string() + "' --build '" + WALLSLAM_BINARY_DIR + "' --docs '" +
+                           (dir / "docs").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto results = nlohmann::json::parse(read_file(dir / "bench/results.json"));
+  std::map<std::string, bool> met;
+  for (const auto& t : results["targets"]) met[t["target"]] = t["met"].get<bool>();
+  EXPECT_TRUE(met.at("city_1km: the drive completes"));
+  EXPECT_TRUE(met.at("city_1km: ≥ 2,000 walls in the final map"));
+  EXPECT_FALSE(met.at("city_1km: SLAM p99 of the last minute ≤ 2× the first's"));
+  EXPECT_TRUE(met.at("city_1km: no scan's SLAM over 100 ms"));
+  EXPECT_FALSE(met.at("city_1km: whole process ≥ 200× real time"));
+  EXPECT_TRUE(met.at("≥ 10× less CPU than MRPT's icp-slam app (mock_town rawlog, whole process)"));
+  const std::string md = read_file(dir / "docs/performance.md");
+  EXPECT_NE(md.find("| 25,000 | 250.0 | 100× | 3,072 | 2400 | 0.90 m | 80.0 / 9,000.0 µs | 60.0 ms |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("the EKF 2,000.0 ms and the compressed EKF 40.0 µs: 50,000× more"), std::string::npos) << md;
+  EXPECT_NE(md.find("| mock_town | 2.00 / 4.00 / 100 | 41.00 / 40.00 / 50 | 10.0× |"), std::string::npos) << md;
+}
