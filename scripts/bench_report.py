@@ -138,16 +138,19 @@ def apps(runs):
     return out
 
 
-def app_section(results):
-    rows = []
-    for name, app in results.get("apps", {}).items():
+def app_pairs(results):
+    """(rawlog, the icp-slam app's timing, slam_rawlog.yaml's on the same rawlog) for every app run."""
+    for app in results.get("apps", {}).values():
         ours = results["pipelines"].get(f"slam_rawlog_{app['input']}")
-        if not ours or not ours.get("process_cpu_s"):
-            continue
-        rows.append(f"| {app['input']} | {fmt(ours['process_elapsed_s'], 2)} / {fmt(ours['process_cpu_s'], 2)} / "
-                    f"{fmt(ours['peak_rss_mb'], 0)} | {fmt(app['process_elapsed_s'], 2)} / "
-                    f"{fmt(app['process_cpu_s'], 2)} / {fmt(app['peak_rss_mb'], 0)} | "
-                    f"{app['process_cpu_s'] / ours['process_cpu_s']:,.1f}× |")
+        if ours and ours.get("process_cpu_s"):
+            yield app["input"], app, ours
+
+
+def app_section(results):
+    rows = [f"| {rawlog} | {fmt(ours['process_elapsed_s'], 2)} / {fmt(ours['process_cpu_s'], 2)} / "
+            f"{fmt(ours['peak_rss_mb'], 0)} | {fmt(app['process_elapsed_s'], 2)} / {fmt(app['process_cpu_s'], 2)} / "
+            f"{fmt(app['peak_rss_mb'], 0)} | {app['process_cpu_s'] / ours['process_cpu_s']:,.1f}× |"
+            for rawlog, app, ours in app_pairs(results)]
     if not rows:
         return []
     return ["", "## Against MRPT's icp-slam application", "",
@@ -158,15 +161,11 @@ def app_section(results):
 
 
 def app_targets(results):
-    rows = []
-    for name, app in results.get("apps", {}).items():
-        ours = results["pipelines"].get(f"slam_rawlog_{app['input']}")
-        if ours and ours.get("process_cpu_s"):
-            ratio = app["process_cpu_s"] / ours["process_cpu_s"]
-            rows.append({"target": f"≥ 10× less CPU than MRPT's icp-slam app ({app['input']} rawlog, whole process)",
-                         "measured": f"{ratio:,.1f}× ({fmt(ours['process_cpu_s'], 2)} s against "
-                                     f"{fmt(app['process_cpu_s'], 2)} s)", "met": ratio >= 10})
-    return rows
+    return [{"target": f"≥ 10× less CPU than MRPT's icp-slam app ({rawlog} rawlog, whole process)",
+             "measured": f"{app['process_cpu_s'] / ours['process_cpu_s']:,.1f}× ({fmt(ours['process_cpu_s'], 2)} s "
+                         f"against {fmt(app['process_cpu_s'], 2)} s)",
+             "met": app["process_cpu_s"] / ours["process_cpu_s"] >= 10}
+            for rawlog, app, ours in app_pairs(results)]
 
 
 def scan_update_plot(rows, path):
@@ -303,11 +302,16 @@ def scan_update_us(results, family, walls):
     return None
 
 
-def city_section(results):
+def city_run(results):
+    """The city drive's timing and its SLAM stage's, or (None, None) when it was left out."""
     city = results["pipelines"].get("city_1km")
+    return (city, city["stages"].get("slam", {})) if city else (None, None)
+
+
+def city_section(results):
+    city, slam = city_run(results)
     if not city:
         return []
-    slam = city["stages"].get("slam", {})
     ekf, cekf = scan_update_us(results, "BM_ScanUpdate_Ekf", 5000), scan_update_us(results, "BM_ScanUpdate_Cekf", 5000)
     lines = [
         "",
@@ -332,10 +336,9 @@ def city_section(results):
 
 
 def city_targets(results):
-    city = results["pipelines"].get("city_1km")
+    city, slam = city_run(results)
     if not city:
         return []
-    slam = city["stages"].get("slam", {})
     first, last, worst = slam.get("p99_first_minute_us"), slam.get("p99_last_minute_us"), slam.get("max_us")
     walls, rtf = city.get("map_walls"), city.get("process_real_time_factor")
     return [

@@ -135,4 +135,13 @@ std::string xml_escaped(std::string_view text) {
   return out;
 }
 
+std::string yaml_quoted(std::string_view text) {
+  std::string q = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') q += '\\';
+    q += c;
+  }
+  return q + "\"";
+}
+
 }  // namespace wallslam::core

@@ -44,15 +44,6 @@ std::string points(const std::vector<Vec2>& ps) {
 
 std::string rect(const Bounds& b) { return list({b.xmin, b.ymin, b.xmax, b.ymax}); }
 
-std::string quoted(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    q += c;
-  }
-  return q + "\"";
-}
-
 std::string feature(const TerrainFeature& f) {
   using K = TerrainFeature::Kind;
   switch (f.kind) {
@@ -90,7 +81,7 @@ void write_terrain(std::ostringstream& o, const World& w) {
   if (!w.height_grids.empty()) {
     o << "  grids:\n";
     for (const auto& g : w.height_grids)
-      o << "    - { csv: " << quoted(g.csv.string()) << ", origin: " << point(g.origin)
+      o << "    - { csv: " << core::yaml_quoted(g.csv.string()) << ", origin: " << point(g.origin)
         << ", resolution: " << num(g.resolution) << " }\n";
   }
 }
@@ -98,7 +89,7 @@ void write_terrain(std::ostringstream& o, const World& w) {
 void write_things(std::ostringstream& o, const World& w) {
   if (!w.buildings.empty()) o << "buildings:\n";
   for (const auto& b : w.buildings)
-    o << "  - { name: " << quoted(b.name) << ", footprint: " << points(b.footprint) << ", height: " << num(b.height)
+    o << "  - { name: " << core::yaml_quoted(b.name) << ", footprint: " << points(b.footprint) << ", height: " << num(b.height)
       << " }\n";
   if (!w.fences.empty()) o << "fences:\n";
   for (const auto& f : w.fences)
@@ -111,12 +102,12 @@ void write_things(std::ostringstream& o, const World& w) {
       << num(v.height_max) << "], see_through: " << num(v.see_through) << " }\n";
   if (!w.boxes.empty()) o << "boxes:\n";
   for (const auto& b : w.boxes)
-    o << "  - { kind: " << quoted(b.kind) << ", center: " << point(b.center) << ", yaw_deg: "
+    o << "  - { kind: " << core::yaml_quoted(b.kind) << ", center: " << point(b.center) << ", yaw_deg: "
       << num(geometry::rad2deg(b.yaw)) << ", size: [" << num(b.length) << ", " << num(b.width) << ", "
       << num(b.height) << "] }\n";
   if (!w.movers.empty()) o << "movers:\n";
   for (const auto& m : w.movers) {
-    o << "  - { name: " << quoted(m.name) << ", size: [" << num(m.length) << ", " << num(m.width) << ", "
+    o << "  - { name: " << core::yaml_quoted(m.name) << ", size: [" << num(m.length) << ", " << num(m.width) << ", "
       << num(m.height) << "], path: [";
     for (std::size_t i = 0; i < m.path.size(); ++i) {
       const auto& k = m.path[i];
@@ -130,7 +121,7 @@ void write_things(std::ostringstream& o, const World& w) {
     const bool surface = patches == &w.surfaces;
     o << (surface ? "surfaces:\n" : "no_go:\n");
     for (const auto& p : *patches) {
-      o << "  - { name: " << quoted(p.name) << ", region: " << points(p.region);
+      o << "  - { name: " << core::yaml_quoted(p.name) << ", region: " << points(p.region);
       if (surface) o << ", turn_slip_scale: " << num(p.turn_slip_scale);
       o << " }\n";
     }
@@ -143,7 +134,7 @@ std::string world_yaml(const World& w, const std::string& header) {
   std::ostringstream o;
   if (!header.empty())
     for (const auto& line : core::split(header, '\n')) o << "#" << (line.empty() ? "" : " " + line) << "\n";
-  o << "name: " << quoted(w.name) << "\n";
+  o << "name: " << core::yaml_quoted(w.name) << "\n";
   o << "bounds: " << rect(w.bounds) << "\n";
   o << "start: { x: " << num(w.start.x) << ", y: " << num(w.start.y) << ", yaw_deg: "
     << num(geometry::rad2deg(w.start.theta)) << " }\n";

@@ -44,14 +44,18 @@ void write_fixture(const TempDir& dir) {
   write_file(dir / "bench/runs/icp_rawlog_mock_town.time", "20.0 30.0 2.0 204800\n");
 }
 
+CommandResult report(const TempDir& dir) {
+  return run_shell("/usr/bin/python3 '" + (source_dir() / "scripts/bench_report.py").string() + "' --bench '" +
+                   (dir / "bench").string() + "' --build '" + WALLSLAM_BINARY_DIR + "' --docs '" +
+                   (dir / "docs").string() + "'");
+}
+
 }  // namespace
 
 TEST(BenchReport, TakesMediansAndJudgesEveryTarget) {
   TempDir dir("bench_report");
   write_fixture(dir);
-  const auto r = run_shell("/usr/bin/python3 '" + (source_dir() / "scripts/bench_report.py").string() + "' --bench '" +
-                           (dir / "bench").string() + "' --build '" + WALLSLAM_BINARY_DIR + "' --docs '" +
-                           (dir / "docs").string() + "'");
+  const auto r = report(dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto results = nlohmann::json::parse(read_file(dir / "bench/results.json"));
 
@@ -111,9 +115,7 @@ TEST(BenchReport, JudgesTheCityDrive) {
   write_file(dir / "bench/runs/city_1km.time", "250.0 240.0 5.0 3145728\n");
   // MRPT's icp-slam app on the mock town rawlog: 40 s of CPU against the pipeline's 4 s.
   write_file(dir / "bench/runs/icp_slam_app_mock_town.app.time", "41.0 39.0 1.0 51200\n");
-  const auto r = run_shell("/usr/bin/python3 '" + (source_dir() / "scripts/bench_report.py").string() + "' --bench '" +
-                           (dir / "bench").string() + "' --build '" + WALLSLAM_BINARY_DIR + "' --docs '" +
-                           (dir / "docs").string() + "'");
+  const auto r = report(dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto results = nlohmann::json::parse(read_file(dir / "bench/results.json"));
   std::map<std::string, bool> met;

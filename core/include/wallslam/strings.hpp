@@ -29,6 +29,8 @@ std::string printable(std::string_view text);
 // Standard base64 (RFC 4648, padded): binary data inside a text file (an
 // image in an SVG or an HTML page).
 std::string base64(std::string_view bytes);
+// `text` as a double-quoted YAML scalar (" and \ escaped).
+std::string yaml_quoted(std::string_view text);
 // Text made safe for HTML and XML: & < > " escaped.
 std::string xml_escaped(std::string_view text);
 
