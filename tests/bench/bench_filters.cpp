@@ -161,6 +161,8 @@ void BM_MoveUp(benchmark::State& state) {
 // EKF's covariance alone is 800 MB there; the smoke test leaves it out).
 BENCHMARK(BM_ScanUpdate_Ekf)->Arg(50)->Arg(200)->Arg(1000)->Arg(2000)->Arg(5000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ScanUpdate_Cekf)->Arg(50)->Arg(200)->Arg(1000)->Arg(2000)->Arg(5000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_GlobalUpdate)->Args({1000, 1})->Args({1000, 3})->Args({1000, 10})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MoveUp)->Args({1000, 1})->Args({1000, 3})->Args({1000, 10})->Unit(benchmark::kMicrosecond);
+// Each iteration first copies the chain, untimed: a fixed number of them,
+// or Google Benchmark runs thousands of copies to time a 30 us move-up.
+BENCHMARK(BM_GlobalUpdate)->Args({1000, 1})->Args({1000, 3})->Args({1000, 10})->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MoveUp)->Args({1000, 1})->Args({1000, 3})->Args({1000, 10})->Iterations(50)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
