@@ -39,8 +39,11 @@ run_timed slam_sim run share/pipelines/slam_sim.yaml
 run_timed slam_rawlog_mock_town run share/pipelines/slam_rawlog.yaml --var "RAWLOG=$OUT/runs/mock_town.rawlog"
 run_timed icp_rawlog_mock_town run share/pipelines/icp_rawlog.yaml --var "RAWLOG=$OUT/runs/mock_town.rawlog"
 # MRPT's own icp-slam application on the same rawlog (its classic demo
-# settings, without windows or 3-D scenes), timed the same way.
+# settings, without windows or 3-D scenes), timed the same way. It is cut
+# after APP_SECONDS (the mock town takes it most of an hour): its CPU time
+# is then a lower bound, and the report says so.
 ICP_INI=/usr/share/mrpt/config_files/icp-slam/icp-slam_demo_classic.ini
+APP_SECONDS="${APP_SECONDS:-300}"
 run_icp_app() {
   local name="$1" rawlog="$2"
   if ! command -v icp-slam > /dev/null || [ ! -f "$ICP_INI" ]; then
@@ -51,7 +54,11 @@ run_icp_app() {
   mkdir -p "$OUT/runs/$name"
   sed -e "s|^rawlog_file=.*|rawlog_file=$(realpath "$rawlog")|; s|^SHOW_PROGRESS_3D_REAL_TIME=1|SHOW_PROGRESS_3D_REAL_TIME=0|" \
       -e 's|^SAVE_3D_SCENE=1|SAVE_3D_SCENE=0|; s|^SAVE_POSE_LOG=0|SAVE_POSE_LOG=1|' "$ICP_INI" > "$OUT/runs/$name/run.ini"
-  (cd "$OUT/runs/$name" && /usr/bin/time -f '%e %U %S %M' -o "../$name.app.time" icp-slam run.ini > app.log 2>&1)
+  local status=0
+  (cd "$OUT/runs/$name" && /usr/bin/time -f '%e %U %S %M' -o "../$name.app.time" \
+     timeout "$APP_SECONDS" icp-slam run.ini > app.log 2>&1) || status=$?
+  if [ "$status" = 124 ]; then echo cut > "$OUT/runs/$name.app.cut"
+  elif [ "$status" != 0 ]; then echo "bench: icp-slam failed on $name (exit $status); see $OUT/runs/$name/app.log" >&2; fi
 }
 
 run_icp_app icp_slam_app_mock_town "$OUT/runs/mock_town.rawlog"

@@ -134,7 +134,8 @@ def apps(runs):
         name = time_file.name[: -len(".app.time")]
         elapsed, user, system, rss_kb = (float(x) for x in time_file.read_text().split()[-4:])
         out[name] = {"input": name[len("icp_slam_app_"):], "process_elapsed_s": elapsed,
-                     "process_cpu_s": user + system, "peak_rss_mb": rss_kb / 1024}
+                     "process_cpu_s": user + system, "peak_rss_mb": rss_kb / 1024,
+                     "cut": (runs / f"{name}.app.cut").exists()}
     return out
 
 
@@ -146,24 +147,30 @@ def app_pairs(results):
             yield app["input"], app, ours
 
 
+def at_least(app):
+    return "≥ " if app.get("cut") else ""
+
+
 def app_section(results):
     rows = [f"| {rawlog} | {fmt(ours['process_elapsed_s'], 2)} / {fmt(ours['process_cpu_s'], 2)} / "
-            f"{fmt(ours['peak_rss_mb'], 0)} | {fmt(app['process_elapsed_s'], 2)} / {fmt(app['process_cpu_s'], 2)} / "
-            f"{fmt(app['peak_rss_mb'], 0)} | {app['process_cpu_s'] / ours['process_cpu_s']:,.1f}× |"
+            f"{fmt(ours['peak_rss_mb'], 0)} | {at_least(app)}{fmt(app['process_elapsed_s'], 2)} / {at_least(app)}"
+            f"{fmt(app['process_cpu_s'], 2)} / {fmt(app['peak_rss_mb'], 0)} | "
+            f"{at_least(app)}{app['process_cpu_s'] / ours['process_cpu_s']:,.1f}× |"
             for rawlog, app, ours in app_pairs(results)]
     if not rows:
         return []
     return ["", "## Against MRPT's icp-slam application", "",
             "The same rawlog through the whole `slam_rawlog.yaml` process (3-D outputs on) and through MRPT's",
-            "`icp-slam` application with its classic demo settings (no windows, no 3-D scene):", "",
+            "`icp-slam` application with its classic demo settings (no windows, no 3-D scene). An application run",
+            "cut at `APP_SECONDS` shows ≥: its times, and the ratio, are lower bounds.", "",
             "| rawlog | slam_rawlog.yaml: elapsed / CPU (s) / peak RSS (MB) | icp-slam app: elapsed / CPU (s) / peak RSS (MB) | CPU ratio |",
             "| --- | --- | --- | --- |"] + rows
 
 
 def app_targets(results):
     return [{"target": f"≥ 10× less CPU than MRPT's icp-slam app ({rawlog} rawlog, whole process)",
-             "measured": f"{app['process_cpu_s'] / ours['process_cpu_s']:,.1f}× ({fmt(ours['process_cpu_s'], 2)} s "
-                         f"against {fmt(app['process_cpu_s'], 2)} s)",
+             "measured": f"{at_least(app)}{app['process_cpu_s'] / ours['process_cpu_s']:,.1f}× "
+                         f"({fmt(ours['process_cpu_s'], 2)} s against {at_least(app)}{fmt(app['process_cpu_s'], 2)} s)",
              "met": app["process_cpu_s"] / ours["process_cpu_s"] >= 10}
             for rawlog, app, ours in app_pairs(results)]
 

@@ -115,6 +115,11 @@ TEST(BenchReport, JudgesTheCityDrive) {
   write_file(dir / "bench/runs/city_1km.time", "250.0 240.0 5.0 3145728\n");
   // MRPT's icp-slam app on the mock town rawlog: 40 s of CPU against the pipeline's 4 s.
   write_file(dir / "bench/runs/icp_slam_app_mock_town.app.time", "41.0 39.0 1.0 51200\n");
+  // On the real log it was cut: 300 s elapsed, 300 s of CPU so far, against 2 s.
+  write_file(dir / "bench/runs/slam_rawlog_aces/metrics.json", R"({"pipeline": "slam_rawlog.yaml", "sim_duration_s": 800})");
+  write_file(dir / "bench/runs/slam_rawlog_aces.time", "1.50 1.80 0.20 102400\n");
+  write_file(dir / "bench/runs/icp_slam_app_aces.app.time", "300.0 299.0 1.0 51200\n");
+  write_file(dir / "bench/runs/icp_slam_app_aces.app.cut", "cut\n");
   const auto r = report(dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto results = nlohmann::json::parse(read_file(dir / "bench/results.json"));
@@ -132,4 +137,6 @@ TEST(BenchReport, JudgesTheCityDrive) {
       << md;
   EXPECT_NE(md.find("the EKF 2,000.0 ms and the compressed EKF 40.0 µs: 50,000× more"), std::string::npos) << md;
   EXPECT_NE(md.find("| mock_town | 2.00 / 4.00 / 100 | 41.00 / 40.00 / 50 | 10.0× |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| aces | 1.50 / 2.00 / 100 | ≥ 300.00 / ≥ 300.00 / 50 | ≥ 150.0× |"), std::string::npos) << md;
+  EXPECT_TRUE(met.at("≥ 10× less CPU than MRPT's icp-slam app (aces rawlog, whole process)"));
 }
