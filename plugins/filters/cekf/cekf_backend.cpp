@@ -280,43 +280,42 @@ void CekfBackend::extend_point(int id, int anchor, double s) {
   }
 }
 
+CekfBackend::FoldStart CekfBackend::fold_start(const Level& father, const Level& son) const {
+  FoldStart s;
+  for (int id : father.members)
+    if (!son.at.count(id)) {
+      s.b_ids.push_back(id);
+      s.b_idx.push_back(father.at.at(id));
+      s.b_idx.push_back(father.at.at(id) + 1);
+    }
+  const Index na = son.size(), nb = static_cast<Index>(s.b_idx.size());
+  s.p_a0b = MatrixXd::Zero(na, nb);
+  s.p_a0b.topRows(3) = father.p(std::vector<Index>{0, 1, 2}, s.b_idx);
+  for (std::size_t m = 0; m < son.members.size(); ++m) {
+    const int id = son.members[m];
+    if (!son.from_father.count(id)) continue;
+    const Index fi = father.at.at(id);
+    s.p_a0b.middleRows<2>(3 + 2 * static_cast<Index>(m)) = father.p(std::vector<Index>{fi, fi + 1}, s.b_idx);
+  }
+  Level& f = s.folded;
+  f.members = son.members;
+  f.members.insert(f.members.end(), s.b_ids.begin(), s.b_ids.end());
+  for (std::size_t m = 0; m < f.members.size(); ++m) f.at[f.members[m]] = 3 + 2 * static_cast<Index>(m);
+  f.x.resize(na + nb);
+  f.x << son.x, father.x(s.b_idx) + (s.p_a0b.cast<long double>().transpose() * son.info.theta()).cast<double>();
+  f.tracks = false;
+  return s;
+}
+
 CekfBackend::Level CekfBackend::collapse() const {
   Level f = levels_.front();
   for (std::size_t k = 1; k < levels_.size(); ++k) {
     const Level& l = levels_[k];
-    // B: the points of the collapsed map that this level does not hold.
-    std::vector<int> b_ids;
-    std::vector<Index> b_at;
-    for (int id : f.members)
-      if (!l.at.count(id)) {
-        b_ids.push_back(id);
-        b_at.push_back(f.at.at(id));
-      }
-    const Index na = l.size(), nb = static_cast<Index>(2 * b_ids.size());
-    std::vector<Index> b_idx;
-    for (Index i : b_at) {
-      b_idx.push_back(i);
-      b_idx.push_back(i + 1);
-    }
-    // P_{A0,B}: rows of the level's states at its start (zero for new points).
-    MatrixXd p_a0b = MatrixXd::Zero(na, nb);
-    p_a0b.topRows(3) = f.p(std::vector<Index>{0, 1, 2}, b_idx);
-    for (std::size_t m = 0; m < l.members.size(); ++m) {
-      const int id = l.members[m];
-      if (!l.from_father.count(id)) continue;
-      const Index fi = f.at.at(id);
-      p_a0b.middleRows<2>(3 + 2 * static_cast<Index>(m)) = f.p(std::vector<Index>{fi, fi + 1}, b_idx);
-    }
-    const VectorXd x_b = f.x(b_idx) + (p_a0b.cast<long double>().transpose() * l.info.theta()).cast<double>();
-    const MatrixXd p_ab = l.phi * p_a0b;
-    const MatrixXd p_bb = folded_covariance(f.p(b_idx, b_idx), p_a0b, p_a0b, l.info.psi());
-    Level next;
-    next.members = l.members;
-    next.members.insert(next.members.end(), b_ids.begin(), b_ids.end());
-    for (std::size_t m = 0; m < next.members.size(); ++m) next.at[next.members[m]] = 3 + 2 * static_cast<Index>(m);
-    next.x.resize(na + nb);
-    next.x << l.x, x_b;
-    next.p.resize(na + nb, na + nb);
+    FoldStart s = fold_start(f, l);
+    const MatrixXd p_ab = l.phi * s.p_a0b;
+    const MatrixXd p_bb = folded_covariance(f.p(s.b_idx, s.b_idx), s.p_a0b, s.p_a0b, l.info.psi());
+    Level next = std::move(s.folded);
+    next.p.resize(next.x.size(), next.x.size());
     next.p << l.p, p_ab, p_ab.transpose(), p_bb;
     filters::symmetrize(next.p);
     f = std::move(next);
@@ -325,33 +324,12 @@ CekfBackend::Level CekfBackend::collapse() const {
 }
 
 void CekfBackend::begin_merge() {
-  const Level& root = levels_[0];
   Merge m;
   m.son = levels_[1];
-  for (int id : root.members)
-    if (!m.son.at.count(id)) {
-      m.b_ids.push_back(id);
-      m.b_idx.push_back(root.at.at(id));
-      m.b_idx.push_back(root.at.at(id) + 1);
-    }
-  const Index na = m.son.size(), nb = static_cast<Index>(m.b_idx.size());
-  MatrixXd p_a0b = MatrixXd::Zero(na, nb);  // zero for the son's new points
-  p_a0b.topRows(3) = root.p(std::vector<Index>{0, 1, 2}, m.b_idx);
-  for (std::size_t k = 0; k < m.son.members.size(); ++k) {
-    const int id = m.son.members[k];
-    if (!m.son.from_father.count(id)) continue;
-    const Index fi = root.at.at(id);
-    p_a0b.middleRows<2>(3 + 2 * static_cast<Index>(k)) = root.p(std::vector<Index>{fi, fi + 1}, m.b_idx);
-  }
-  m.p_a0b = p_a0b;
+  m.start = fold_start(levels_[0], m.son);
   m.psi_e = m.son.info.psi();
-  m.merged.members = m.son.members;
-  m.merged.members.insert(m.merged.members.end(), m.b_ids.begin(), m.b_ids.end());
-  for (std::size_t k = 0; k < m.merged.members.size(); ++k) m.merged.at[m.merged.members[k]] = 3 + 2 * static_cast<Index>(k);
-  m.merged.x.resize(na + nb);
-  m.merged.x << m.son.x, root.x(m.b_idx) + (p_a0b.cast<long double>().transpose() * m.son.info.theta()).cast<double>();
-  m.merged.p.resize(na + nb, na + nb);
-  m.merged.tracks = false;
+  const Index n = m.start.folded.x.size();
+  m.start.folded.p.resize(n, n);
   merge_ = std::move(m);
   ++merges_;
   advance_merge(options_.merge_work_per_step);
@@ -359,16 +337,17 @@ void CekfBackend::begin_merge() {
 
 void CekfBackend::advance_merge(double work) {
   Merge& m = *merge_;
-  const Index na = m.son.size(), nb = static_cast<Index>(m.b_idx.size()), left = nb - m.done;
+  FoldStart& f = m.start;
+  const Index na = m.son.size(), nb = static_cast<Index>(f.b_idx.size()), left = nb - m.done;
   // A column of B costs its P_AB (na^2), Psi P_A0B (na^2) and P_BB (nb na).
   const double per_column = 2.0 * double(na) * double(na) + double(nb) * double(na);
   const Index w = work > 0 ? std::clamp(static_cast<Index>(work / per_column), Index(1), std::max(left, Index(1))) : left;
   if (w > 0 && left > 0) {
     const Index c0 = m.done;
-    const std::vector<Index> cols(m.b_idx.begin() + c0, m.b_idx.begin() + c0 + w);
-    const MatrixXd slice = m.p_a0b.middleCols(c0, w);
-    m.merged.p.block(0, na + c0, na, w) = m.son.phi * slice;
-    m.merged.p.block(na, na + c0, nb, w) = folded_covariance(levels_[0].p(m.b_idx, cols), m.p_a0b, slice, m.psi_e);
+    const std::vector<Index> cols(f.b_idx.begin() + c0, f.b_idx.begin() + c0 + w);
+    const MatrixXd slice = f.p_a0b.middleCols(c0, w);
+    f.folded.p.block(0, na + c0, na, w) = m.son.phi * slice;
+    f.folded.p.block(na, na + c0, nb, w) = folded_covariance(levels_[0].p(f.b_idx, cols), f.p_a0b, slice, m.psi_e);
     m.done += w;
     ++merging_steps_;
   }
@@ -378,14 +357,15 @@ void CekfBackend::advance_merge(double work) {
 void CekfBackend::finish_merge() {
   Merge m = std::move(*merge_);
   merge_.reset();
-  const Index na = m.son.size(), nb = static_cast<Index>(m.b_idx.size());
+  Level& merged = m.start.folded;
+  const Index na = m.son.size(), nb = static_cast<Index>(m.start.b_idx.size());
   // P_BB came column slice by column slice, each from the same formula:
   // symmetric to rounding, and not averaged here, which would touch all of
   // it in one step.
-  m.merged.p.topLeftCorner(na, na) = m.son.p;
-  m.merged.p.bottomLeftCorner(nb, na) = m.merged.p.topRightCorner(na, nb).transpose();
+  merged.p.topLeftCorner(na, na) = m.son.p;
+  merged.p.bottomLeftCorner(nb, na) = merged.p.topRightCorner(na, nb).transpose();
   levels_.erase(levels_.begin(), levels_.begin() + 2);
-  levels_.insert(levels_.begin(), std::move(m.merged));
+  levels_.insert(levels_.begin(), std::move(merged));
   for (auto& [id, level] : top_) level = level <= 1 ? 0 : level - 1;
   if (chain_depth() > options_.max_chain_depth) begin_merge();
 }

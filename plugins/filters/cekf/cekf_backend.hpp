@@ -110,6 +110,17 @@ class CekfBackend : public filters::FilterBackend {
   void maybe_freeze();
   // The whole state at the current time, from the chain (the global update).
   Level collapse() const;
+  // What folding `son` into its `father` starts from: B (the father's points
+  // the son does not hold, and their states there), P_{A0,B} (the son's
+  // states at its start against B; zero rows for its new points), and the
+  // folded map's members and mean; its covariance is still to be filled.
+  struct FoldStart {
+    std::vector<int> b_ids;
+    std::vector<Eigen::Index> b_idx;
+    Eigen::MatrixXd p_a0b;
+    Level folded;
+  };
+  FoldStart fold_start(const Level& father, const Level& son) const;
 
   // The oldest two maps folded into one: the first step of the collapse,
   // done a slice of B's columns per prediction while the chain goes on.
@@ -118,11 +129,8 @@ class CekfBackend : public filters::FilterBackend {
   // what they bring is in the fold's B already).
   struct Merge {
     Level son;
-    std::vector<int> b_ids;      // root members the son does not hold
-    std::vector<Eigen::Index> b_idx;  // their states in the root
-    Eigen::MatrixXd p_a0b;       // P_{A0,B}: the son's states at its start against B
+    FoldStart start;             // its `folded` p filled column slice by slice
     LongMatrix psi_e;            // the son's Psi, both triangles
-    Level merged;                // x complete; p filled column slice by slice
     Eigen::Index done = 0;       // B's columns finished
   };
   void begin_merge();
