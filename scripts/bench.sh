@@ -73,9 +73,11 @@ fi
 
 # The 1 km city: the whole 25 km drive through wall SLAM with its 3-D
 # outputs, and its ATE (CITY=0 leaves it out; it takes several minutes).
+# Bad walls are taken out where they are, without going back: the repair's
+# copies of a state of 2,000 walls would cost more memory than the run.
 if [ "${CITY:-1}" != 0 ]; then
   run_timed city_1km run share/pipelines/slam_sim.yaml --var WORLD=../worlds/city_1km.yaml \
-    --var ROUTE=../worlds/city_1km_route.yaml
+    --var ROUTE=../worlds/city_1km_route.yaml --set slam.params.repair=off
   "$CLI" eval --est "$OUT/runs/city_1km/slam.tum" --gt "$OUT/runs/city_1km/ground_truth.tum" --align se2 \
     > "$OUT/runs/city_1km/ate.json"
 fi

@@ -70,6 +70,7 @@ nlohmann::ordered_json NodeMetrics::to_json() const {
   for (const auto& [k, v] : faults_) j["faults"][k] = v;
   j["received"] = nlohmann::ordered_json::object();
   for (const auto& [k, v] : received_) j["received"][k] = v;
+  for (const auto& [list, entries] : records_) j["records"][list] = entries;
   return j;
 }
 
@@ -88,6 +89,7 @@ nlohmann::ordered_json NodeMetrics::timing_json(double input_seconds) const {
     j["p99_first_minute_us"] = summarize_times({v.begin(), v.begin() + n}).p99 * 1e6;
     j["p99_last_minute_us"] = summarize_times({v.end() - n, v.end()}).p99 * 1e6;
   }
+  for (const auto& [list, ms] : record_ms_) j[list + "_ms"] = ms;
   return j;
 }
 

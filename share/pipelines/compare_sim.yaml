@@ -33,7 +33,7 @@ nodes:
     plugin: ${FILTER|cekf}
     params: { anchor: ground_truth }
     subscribes: { motion: MOTION, walls: WALL_OBS, ground_truth: GROUND_TRUTH }
-    publishes: { prior: PRIOR, pose: POSE, map: MAP }
+    publishes: { prior: PRIOR, pose: POSE, map: MAP, corrections: POSE_FIX }
   - name: icp_slam
     plugin: mrpt_icp_slam
     params: { anchor: ground_truth, config_file: "${ICP_INI|}" }
@@ -42,7 +42,7 @@ nodes:
   - name: trajectory
     plugin: trajectory_writer
     params: { pose_file: slam.tum }
-    subscribes: { pose: POSE, ground_truth: GROUND_TRUTH }
+    subscribes: { pose: POSE, corrections: POSE_FIX, ground_truth: GROUND_TRUTH }
   - name: icp_trajectory
     plugin: trajectory_writer
     params: { pose_file: icp_slam.tum }

@@ -30,7 +30,7 @@ nodes:
     plugin: ${FILTER|cekf}
     params: { anchor: ground_truth }
     subscribes: { motion: MOTION, walls: WALL_OBS, ground_truth: GROUND_TRUTH }
-    publishes: { prior: PRIOR, pose: POSE, map: MAP }
+    publishes: { prior: PRIOR, pose: POSE, map: MAP, corrections: POSE_FIX }
   - name: explore
     plugin: ${EXPLORER|state_machine}
     params:
@@ -41,7 +41,7 @@ nodes:
   - name: trajectory
     plugin: trajectory_writer
     params: { pose_file: slam.tum }
-    subscribes: { pose: POSE, ground_truth: GROUND_TRUTH }
+    subscribes: { pose: POSE, corrections: POSE_FIX, ground_truth: GROUND_TRUTH }
   - name: map
     plugin: map_writer
     params: { world: ${WORLD|../worlds/lab_building.yaml} }

@@ -45,11 +45,11 @@ nodes:
     # most walls, 2 and 5 m did no better than 3).
     params: { min_new_wall_length: 2.0, relocalise_sigma: 3.0 }
     subscribes: { motion: MOTION, walls: WALL_OBS }
-    publishes: { prior: PRIOR, pose: POSE, map: MAP }
+    publishes: { prior: PRIOR, pose: POSE, map: MAP, corrections: POSE_FIX }
   - name: trajectory
     plugin: trajectory_writer
     params: { pose_file: slam.tum, covariance_file: slam_cov.csv }
-    subscribes: { pose: POSE, odometry: ODOM, ground_truth: GROUND_TRUTH }
+    subscribes: { pose: POSE, corrections: POSE_FIX, odometry: ODOM, ground_truth: GROUND_TRUTH }
   - name: map
     plugin: map_writer
     params: { px_per_m: 10 }

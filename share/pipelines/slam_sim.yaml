@@ -33,11 +33,11 @@ nodes:
     plugin: ${FILTER|cekf}
     params: { anchor: ground_truth }
     subscribes: { motion: MOTION, walls: WALL_OBS, ground_truth: GROUND_TRUTH }
-    publishes: { prior: PRIOR, pose: POSE, map: MAP }
+    publishes: { prior: PRIOR, pose: POSE, map: MAP, corrections: POSE_FIX }
   - name: trajectory
     plugin: trajectory_writer
     params: { pose_file: slam.tum, covariance_file: slam_cov.csv }
-    subscribes: { pose: POSE, ground_truth: GROUND_TRUTH }
+    subscribes: { pose: POSE, corrections: POSE_FIX, ground_truth: GROUND_TRUTH }
   - name: dead_reckoning_path
     plugin: trajectory_writer
     params: { pose_file: dead_reckoning.tum, covariance_file: dead_reckoning_cov.csv }

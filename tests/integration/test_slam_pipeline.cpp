@@ -27,10 +27,7 @@ SlamRun run_slam(const TempDir& dir, const std::string& name, const std::vector<
                                    "--var", "ROUTE=../worlds/test_yard_route.yaml",
                                    "--var", "SEED=4",
                                    "--out", (dir / name).string(), "-q"};
-  for (const auto& s : sets) {
-    args.push_back("--set");
-    args.push_back(s);
-  }
+  add_sets(args, sets);
   const auto r = run_cli(args);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return {nlohmann::json::parse(read_file(dir / name / "metrics.json")), dir / name};

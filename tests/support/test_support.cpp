@@ -73,6 +73,13 @@ CommandResult run_cli(const std::vector<std::string>& args, const std::string& e
   return run_shell(cmd);
 }
 
+void add_sets(std::vector<std::string>& args, const std::vector<std::string>& sets) {
+  for (const auto& s : sets) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+}
+
 std::string read_file(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::stringstream ss;

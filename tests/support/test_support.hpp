@@ -36,6 +36,8 @@ struct CommandResult {
 // Runs the wallslam CLI with `args` (each quoted for the shell).
 CommandResult run_cli(const std::vector<std::string>& args, const std::string& env = "");
 CommandResult run_shell(const std::string& command);
+// Appends `--set S` for each of `sets` (pipeline overrides) to `args`.
+void add_sets(std::vector<std::string>& args, const std::vector<std::string>& sets);
 
 std::string read_file(const std::filesystem::path& file);
 void write_file(const std::filesystem::path& file, const std::string& content);

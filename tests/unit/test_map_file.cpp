@@ -75,3 +75,25 @@ TEST(MapFile, BadFilesNameTheProblem) {
   EXPECT_EQ(read_error("{\"format\": \"wallslam-map\", \"points\": [], \"walls\": [{\"id\": 0, \"points\": [0, 1]}]}"),
             "point index 0 is not in 'points' (0..0)");
 }
+
+TEST(MapFile, RemovedWallsRoundTripAndAreCheckedOnReading) {
+  TempDir dir("map_file_removed");
+  core::msgs::map_t m = corner_map();
+  core::msgs::removed_wall_t r{};
+  r.id = 5, r.x0 = 1, r.y0 = 2, r.x1 = 13, r.y1 = 2.5, r.utime = 7000000;
+  m.removed = {r};
+  m.nremoved = 1;
+  const map::MapFile f = map::map_from_message(m);
+  ASSERT_EQ(f.removed.size(), 1u);
+  write_file(dir / "map.json", map::map_to_json(f));
+  const map::MapFile g = map::read_map_file(dir / "map.json");
+  ASSERT_EQ(g.removed.size(), 1u);
+  EXPECT_EQ(g.removed[0].id, 5);
+  EXPECT_DOUBLE_EQ(g.removed[0].b.y(), 2.5);
+  EXPECT_EQ(g.removed[0].utime, 7000000);
+  // A map without removed walls has no "removed" key (older files read alike).
+  EXPECT_EQ(map::map_to_json(map::map_from_message(corner_map())).find("removed"), std::string::npos);
+  EXPECT_EQ(read_error("{\"format\": \"wallslam-map\", \"points\": [], \"walls\": [], \"removed\": [{\"id\": 1, "
+                       "\"a\": [0, 0], \"b\": [1]}]}"),
+            "'b' must be [x, y]");
+}

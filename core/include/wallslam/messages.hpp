@@ -20,6 +20,7 @@
 #include "wallslam_msgs/odometry_t.hpp"
 #include "wallslam_msgs/pose_prior_t.hpp"
 #include "wallslam_msgs/pose_t.hpp"
+#include "wallslam_msgs/removed_wall_t.hpp"
 #include "wallslam_msgs/sim_status_t.hpp"
 #include "wallslam_msgs/sonar_ring_t.hpp"
 #include "wallslam_msgs/trigger_t.hpp"
@@ -51,6 +52,7 @@ inline void check_array_counts(const msgs::sonar_ring_t& m) {
 inline void check_array_counts(const msgs::map_t& m) {
   WALLSLAM_CHECK_COUNT(m, npoints, points);
   WALLSLAM_CHECK_COUNT(m, nwalls, walls);
+  WALLSLAM_CHECK_COUNT(m, nremoved, removed);
 }
 inline void check_array_counts(const msgs::pose_prior_t& m) {
   WALLSLAM_CHECK_COUNT(m, nwalls, wall_id);

@@ -42,6 +42,13 @@ class NodeMetrics {
   std::optional<std::string> failure() const;
   const std::map<std::string, int64_t>& fault_counts() const { return faults_; }
 
+  // One entry of the list `list` (say, a repair the filter made), written
+  // under "records" in metrics.json.
+  void record(const std::string& list, nlohmann::ordered_json entry) { records_[list].push_back(std::move(entry)); }
+  // What one such entry cost (ms): not reproducible, so written with the
+  // timing, under "<list>_ms".
+  void record_time(const std::string& list, double ms) { record_ms_[list].push_back(ms); }
+
   void add_stage_time(double seconds) { stage_seconds_.push_back(static_cast<float>(seconds)); }
   const std::vector<float>& stage_times() const { return stage_seconds_; }
   double total_stage_seconds() const;
@@ -68,6 +75,8 @@ class NodeMetrics {
   std::map<std::string, Drop> drops_;  // per fault kind
   std::optional<std::string> failure_;
   std::vector<float> stage_seconds_;
+  std::map<std::string, std::vector<nlohmann::ordered_json>> records_;
+  std::map<std::string, std::vector<double>> record_ms_;
 };
 
 // Charges the wall time of a scope to a node's stage timing.

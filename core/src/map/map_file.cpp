@@ -43,6 +43,7 @@ MapFile map_from_message(const core::msgs::map_t& m) {
     v.observations = w.observations;
     f.walls.push_back(v);
   }
+  for (const auto& r : m.removed) f.removed.push_back({r.id, {r.x0, r.y0}, {r.x1, r.y1}, r.utime});
   return f;
 }
 
@@ -77,6 +78,12 @@ std::string map_to_json(const MapFile& f) {
     walls.push_back(v);
   }
   j["walls"] = walls;
+  if (!f.removed.empty()) {
+    nlohmann::ordered_json removed = nlohmann::ordered_json::array();
+    for (const auto& r : f.removed)
+      removed.push_back({{"id", r.id}, {"a", {r.a.x(), r.a.y()}}, {"b", {r.b.x(), r.b.y()}}, {"utime", r.utime}});
+    j["removed"] = removed;
+  }
   return core::io::json_text(j, 1) + "\n";
 }
 
@@ -163,6 +170,23 @@ static MapFile map_from_json(const nlohmann::json& j, const std::filesystem::pat
     }
     v.observations = w.value("observations", 0);
     f.walls.push_back(v);
+  }
+  if (j.contains("removed")) {
+    const auto& removed = j.at("removed");
+    for (std::size_t i = 0; i < removed.size(); ++i) {
+      const std::string where = "removed[" + std::to_string(i) + "]";
+      const auto& r = removed[i];
+      MapFileRemovedWall v;
+      v.id = static_cast<int>(number(r, "id", where, file));
+      for (const char* key : {"a", "b"}) {
+        const auto& xy = member(r, key, where, file);
+        if (!xy.is_array() || xy.size() != 2 || !xy[0].is_number() || !xy[1].is_number())
+          throw InputError(SourceLocation(file.string(), 0, 0, where), std::string("'") + key + "' must be [x, y]");
+        (key[0] == 'a' ? v.a : v.b) = {xy[0].get<double>(), xy[1].get<double>()};
+      }
+      v.utime = r.value("utime", int64_t{0});
+      f.removed.push_back(v);
+    }
   }
   return f;
 }

@@ -39,6 +39,7 @@ struct CekfOptions {
 class CekfBackend : public filters::FilterBackend {
  public:
   explicit CekfBackend(CekfOptions options = {}) : options_(options) {}
+  std::unique_ptr<FilterBackend> clone() const override { return std::make_unique<CekfBackend>(*this); }
 
   void reset(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov) override;
   void predict(const Eigen::Vector3d& delta, const Eigen::Matrix3d& delta_cov) override;

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +30,9 @@ using HealthReport = std::function<void(const std::string& what)>;
 class FilterBackend {
  public:
   virtual ~FilterBackend() = default;
+
+  // A copy of the whole estimate, for going back in time (feature repair).
+  virtual std::unique_ptr<FilterBackend> clone() const = 0;
 
   virtual void reset(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov) = 0;
   // pose <- pose (+) delta (delta in the robot frame), delta ~ N(., delta_cov).
@@ -86,6 +90,20 @@ class FilterBackend {
 
  private:
   HealthReport report_;
+};
+
+// Owns a backend; a copy of it is a copy of the whole estimate (so that the
+// front end around it copies as a value).
+class BackendCopy : public std::unique_ptr<FilterBackend> {
+ public:
+  BackendCopy(std::unique_ptr<FilterBackend> p) : std::unique_ptr<FilterBackend>(std::move(p)) {}
+  BackendCopy(const BackendCopy& o) : std::unique_ptr<FilterBackend>(o ? o->clone() : nullptr) {}
+  BackendCopy& operator=(const BackendCopy& o) {
+    if (this != &o) std::unique_ptr<FilterBackend>::reset(o ? o->clone().release() : nullptr);
+    return *this;
+  }
+  BackendCopy(BackendCopy&&) noexcept = default;
+  BackendCopy& operator=(BackendCopy&&) noexcept = default;
 };
 
 // Makes a matrix exactly symmetric, in place (no temporary).

@@ -18,6 +18,7 @@ void add_slam_node_interface(PluginSpec& s) {
   GroundTruthAnchor::declare(s, "initial_pose");
   heading_bias_params().declare(s);
   slam_health_params().declare(s);
+  repair_params().declare(s);
   s.subscribes_port<msgs::motion_t>("motion", "Dead-reckoned motion between scans, with tilt");
   s.subscribes_port<msgs::wall_observations_t>("walls", "Walls found in each scan", false);
   s.subscribes_port<msgs::landmark_observations_t>("landmarks", "Range-bearing point landmarks", false);
@@ -25,6 +26,8 @@ void add_slam_node_interface(PluginSpec& s) {
   s.publishes_port<msgs::pose_prior_t>("prior", "Predicted pose and nearby map walls, before each scan's walls");
   s.publishes_port<msgs::pose_t>("pose", "Estimated pose with covariance, after each scan");
   s.publishes_port<msgs::map_t>("map", "The map: points with covariance, walls as point pairs");
+  s.publishes_port<msgs::pose_t>("corrections",
+                                 "After a repair: the replayed scans' poses, re-estimated without the bad wall");
 }
 
 SlamNode::SlamNode(core::NodeContext& ctx, const BackendFactory& make_backend)
@@ -32,6 +35,8 @@ SlamNode::SlamNode(core::NodeContext& ctx, const BackendFactory& make_backend)
       prior_pub_(ctx.publisher<msgs::pose_prior_t>("prior")),
       pose_pub_(ctx.publisher<msgs::pose_t>("pose")),
       map_pub_(ctx.publisher<msgs::map_t>("map")),
+      corrections_pub_(ctx.publisher<msgs::pose_t>("corrections")),
+      repair_(repair_params().read(ctx.params())),
       anchor_(ctx),
       options_(slam_node_params().read(ctx.params())),
       heading_bias_(heading_bias_params().read(ctx.params())),
@@ -101,7 +106,7 @@ void SlamNode::predict(const msgs::motion_t& m) {
   turn_.inertial = heading_bias_.enabled() && !(m.flags & msgs::motion_t::FLAG_IMU_OUTAGE);
   msgs::motion_t corrected = m;
   if (turn_.inertial) corrected.dtheta = heading_bias_.corrected_turn(m.dtheta, turn_.dt, turn_.odometry_weight);
-  slam_->predict(corrected);
+  repair_.predict(slam_, corrected);
   turn_.predicted_heading = slam_->backend().pose()(2);
 }
 
@@ -118,7 +123,8 @@ void SlamNode::on_walls(const msgs::wall_observations_t& w) {
                                                  " us do not belong to the scan being processed; dropped");
     return;
   }
-  slam_->observe_walls(w);
+  repair_.observe_walls(slam_, w);
+  report_repairs();
   end_scan(w.utime);
 }
 
@@ -129,7 +135,7 @@ void SlamNode::on_landmarks(const msgs::landmark_observations_t& l) {
 
 void SlamNode::apply_waiting_landmarks() {
   while (!landmarks_.empty() && landmarks_.front().utime <= motion_utime_) {
-    slam_->observe_landmarks(landmarks_.front());
+    repair_.observe_landmarks(slam_, landmarks_.front());
     landmarks_.pop_front();
   }
 }
@@ -165,9 +171,49 @@ void SlamNode::judge_scan(int64_t utime) {
   }
 }
 
+std::size_t SlamNode::live_walls() const {
+  const auto& walls = slam_->walls();
+  return static_cast<std::size_t>(std::count_if(walls.begin(), walls.end(), [](const MapWall& w) { return !w.removed; }));
+}
+
+void SlamNode::report_repairs() {
+  const auto& repairs = repair_.repairs();
+  for (; repairs_reported_ < repairs.size(); ++repairs_reported_) {
+    const RepairRecord& r = repairs[repairs_reported_];
+    char text[300];
+    if (r.scans_replayed > 0)
+      std::snprintf(text, sizeof text,
+                    "wall %d was seen through (%.1f s of input): went back %.1f s and replayed %lld scans without it",
+                    r.wall, health_.seconds_since_start(r.utime), r.seconds_back,
+                    static_cast<long long>(r.scans_replayed));
+    else
+      std::snprintf(text, sizeof text, "wall %d was seen through (%.1f s of input): taken out of the map", r.wall,
+                    health_.seconds_since_start(r.utime));
+    ctx_.metrics().fault("bad_wall", text);
+  }
+  for (const msgs::pose_t& p : repair_.take_corrections()) corrections_pub_.publish(p);
+}
+
+void SlamNode::repair_metrics(core::NodeMetrics& m) const {
+  const WallSlamStats& st = slam_->stats();
+  m.count("seen_through", st.seen_through);
+  m.count("removed_observations", st.removed_observations);
+  m.count("repairs", static_cast<int64_t>(repair_.repairs().size()));
+  for (const RepairRecord& r : repair_.repairs()) {
+    nlohmann::ordered_json j;
+    j["wall"] = r.wall;
+    j["t"] = health_.seconds_since_start(r.utime);
+    j["seconds_back"] = r.seconds_back;
+    j["scans_replayed"] = r.scans_replayed;
+    j["inputs_replayed"] = r.inputs_replayed;
+    m.record("repairs", j);
+    m.record_time("repairs", r.cost_ms);
+  }
+}
+
 void SlamNode::global_update(const std::string& reason) {
   if (slam_->backend().complete()) return;
-  slam_->global_update();
+  repair_.global_update(slam_);
   ctx_.metrics().count("global_updates." + reason);
 }
 
@@ -187,7 +233,7 @@ void SlamNode::finish() {
   const WallSlamStats& st = slam_->stats();
   const FilterBackend& b = slam_->backend();
   m.count("scans", scans_);
-  m.count("walls", static_cast<int64_t>(slam_->walls().size()));
+  m.count("walls", static_cast<int64_t>(live_walls()));
   m.count("points", static_cast<int64_t>(b.point_ids().size()));
   m.count("state_size", static_cast<int64_t>(b.state_size()));
   m.count("chain_depth", b.chain_depth());
@@ -213,8 +259,9 @@ void SlamNode::finish() {
   m.count("landmarks_added", st.landmarks_added);
   if (st.wall_updates > 0) m.set("wall_nis_mean", st.wall_nis_sum / static_cast<double>(st.wall_updates));
   if (heading_bias_.enabled()) m.set("heading_bias_deg_h", geometry::rad2deg(heading_bias_.bias()) * 3600);
+  repair_metrics(m);
   backend_metrics(m);
-  health_.report(st, slam_->walls().size(), m);
+  health_.report(st, live_walls(), m);
 }
 
 }  // namespace wallslam::filters

@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 
+#include "feature_repair.hpp"
 #include "ground_truth_anchor.hpp"
 #include "heading_bias_observer.hpp"
 #include "slam_parameters.hpp"
@@ -52,12 +53,18 @@ class SlamNode : public core::Node {
   void judge_scan(int64_t utime);
   void publish_map(int64_t utime);
   void write_trace(const UpdateRecord& r);
+  void report_repairs();
+  std::size_t live_walls() const;
+  void repair_metrics(core::NodeMetrics& m) const;
 
   core::NodeContext& ctx_;
   core::Publisher<core::msgs::pose_prior_t> prior_pub_;
   core::Publisher<core::msgs::pose_t> pose_pub_;
   core::Publisher<core::msgs::map_t> map_pub_;
+  core::Publisher<core::msgs::pose_t> corrections_pub_;
   std::unique_ptr<WallSlam> slam_;
+  FeatureRepair repair_;
+  std::size_t repairs_reported_ = 0;
   bool walls_wired_ = false, started_ = false;
   int64_t motion_utime_ = 0;    // time of the last prediction
   int64_t pending_pose_ = -1;   // a scan whose walls have not come yet

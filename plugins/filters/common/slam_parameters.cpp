@@ -70,6 +70,26 @@ const core::ParamTable<WallSlamOptions>& wall_slam_params() {
           .range(0, 1000)
           .add("right_angle_observations", &O::right_angle_observations, "",
                "Walls seen but not in the map measure the heading against the axis wall too, once per tracked line")
+          .add("bad_wall_scans", &O::bad_wall_scans, "scans",
+               "A map wall that other walls are seen through in this many scans, and in more than it was seen "
+               "itself since, is judged not there (0: never)")
+          .range(0, 1e6)
+          .add("see_through_share", &O::see_through_share, "",
+               "... and over at least this share of its length, over those scans")
+          .range(0, 1)
+          .add("see_through_margin", &O::see_through_margin, "m",
+               "A ray counts as through a wall this far inside its ends and ending this far beyond it")
+          .range(0, 100)
+          .add("see_through_width", &O::see_through_width, "m",
+               "The rays must cross this much of the wall (wider than a door)")
+          .range(0, 1000)
+          .add("see_through_max_rise", &O::see_through_max_rise, "m",
+               "A ray risen more than this where it crosses a wall (tilted scan plane) may pass over it, and a "
+               "wall is not judged from more than this above or below where it was last seen")
+          .range(0, 1000)
+          .add("removed_wall_distance", &O::removed_wall_distance, "m",
+               "Observations this close to a removed wall's line, along its extent, are not used")
+          .range(0, 100)
           .add("landmark_gate_chi2", &O::landmark_gate_chi2, "", "Landmarks without an id: Mahalanobis gate (2 dof)")
           .range(0.1, 1000)
           .add("landmark_range_floor", &O::landmark_range_floor, "m", "Smallest landmark range sigma")
@@ -119,6 +139,20 @@ const core::ParamTable<SlamHealthOptions>& slam_health_params() {
                "The run fails when fewer than this share of its scans (of at least 50) were updated by a "
                "measurement: its trajectory is dead reckoning (0: never fails)")
           .range(0, 1);
+  return table;
+}
+
+const core::ParamTable<RepairOptions>& repair_params() {
+  using R = RepairOptions;
+  static const auto table =
+      core::ParamTable<R>()
+          .add("repair", &R::enabled, "",
+               "A wall judged bad is undone: back to the last checkpoint before it entered the map, and the "
+               "motions and observations since replayed without it (off: it is only taken out of the map)")
+          .add("repair_checkpoint_s", &R::checkpoint_every_s, "s", "Input time between copies of the whole state")
+          .range(0.1, 1e6)
+          .add("repair_window_s", &R::window_s, "s", "How far back a repair can go")
+          .range(0, 1e6);
   return table;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "feature_repair.hpp"
 #include "heading_bias_observer.hpp"
 #include "slam_health.hpp"
 #include "wall_slam.hpp"
@@ -26,5 +27,6 @@ const core::ParamTable<WallSlamOptions>& wall_slam_params();
 const core::ParamTable<HeadingBiasOptions>& heading_bias_params();
 const core::ParamTable<SlamNodeOptions>& slam_node_params();
 const core::ParamTable<SlamHealthOptions>& slam_health_params();
+const core::ParamTable<RepairOptions>& repair_params();
 
 }  // namespace wallslam::filters

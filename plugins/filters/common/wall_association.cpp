@@ -42,7 +42,8 @@ bool WallSlam::plausible(const Eigen::Vector2d& nu) const {
 
 WallDecision WallSlam::associate(const Observation& o, const std::vector<char>& taken) {
   const int proposed = o.msg->map_id;
-  if (proposed >= 0 && proposed < static_cast<int>(walls_.size()) && !taken[static_cast<std::size_t>(proposed)]) {
+  if (proposed >= 0 && proposed < static_cast<int>(walls_.size()) && !taken[static_cast<std::size_t>(proposed)] &&
+      !walls_[static_cast<std::size_t>(proposed)].removed) {
     const auto d = distance(o, walls_[static_cast<std::size_t>(proposed)]);
     if (d && *d <= options_.gate_chi2) return {proposed};
   }

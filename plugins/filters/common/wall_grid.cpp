@@ -5,14 +5,18 @@
 
 namespace wallslam::filters {
 
-void WallGrid::place(int wall, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  if (auto it = where_.find(wall); it != where_.end()) {
-    for (Key k : it->second) {
-      auto& v = cells_[k];
-      v.erase(std::remove(v.begin(), v.end(), wall), v.end());
-    }
-    it->second.clear();
+void WallGrid::remove(int wall) {
+  auto it = where_.find(wall);
+  if (it == where_.end()) return;
+  for (Key k : it->second) {
+    auto& v = cells_[k];
+    v.erase(std::remove(v.begin(), v.end(), wall), v.end());
   }
+  it->second.clear();
+}
+
+void WallGrid::place(int wall, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  remove(wall);
   auto& keys = where_[wall];
   const int x0 = static_cast<int>(std::floor(std::min(a.x(), b.x()) / cell_));
   const int x1 = static_cast<int>(std::floor(std::max(a.x(), b.x()) / cell_));

@@ -14,6 +14,7 @@ class WallGrid {
   // (Re)places a wall by its endpoints; a wall is listed in every cell its
   // bounding box touches.
   void place(int wall, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+  void remove(int wall);
   // Walls whose cells meet the disc (sorted, without repeats).
   std::vector<int> near(const Eigen::Vector2d& center, double radius) const;
 

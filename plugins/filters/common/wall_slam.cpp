@@ -23,6 +23,8 @@ WallSlam::WallSlam(std::unique_ptr<FilterBackend> backend, WallSlamOptions optio
 void WallSlam::start(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov) { backend_->reset(pose, cov); }
 
 void WallSlam::predict(const msgs::motion_t& m) {
+  // Pitch is positive nose down: forward travel then descends.
+  height_ -= m.dx * std::tan(std::clamp(0.5 * (pitch_ + m.pitch), -1.2, 1.2));
   pitch_ = m.pitch;
   roll_ = m.roll;
   if (m.flags & msgs::motion_t::FLAG_FIRST) return;
@@ -84,12 +86,20 @@ void WallSlam::observe_walls(const msgs::wall_observations_t& scan) {
 
   track_relocalisation();
   std::vector<WallDecision> decisions;
+  std::vector<char> dropped(obs.size(), 0);
   if (replay_) {
     decisions = index < replay_->size() ? (*replay_)[index] : std::vector<WallDecision>(obs.size());
     decisions.resize(obs.size());
   } else {
     std::vector<char> taken(walls_.size(), 0);
-    for (const auto& o : obs) {
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      const Observation& o = obs[i];
+      if (!removed_.empty() && on_removed_line(o)) {
+        dropped[i] = 1;
+        ++stats_.removed_observations;
+        decisions.push_back({WallDecision::kSkip});
+        continue;
+      }
       decisions.push_back(associate(o, taken));
       if (decisions.back().map_wall >= 0) taken[static_cast<std::size_t>(decisions.back().map_wall)] = 1;
       else if (o.msg->map_id >= 0) ++stats_.gate_rejections;
@@ -103,18 +113,25 @@ void WallSlam::observe_walls(const msgs::wall_observations_t& scan) {
   }
   // Known walls first (in the order seen), then the new ones.
   for (std::size_t i = 0; i < obs.size(); ++i)
-    if (decisions[i].map_wall >= 0) update_wall(walls_[static_cast<std::size_t>(decisions[i].map_wall)], obs[i]);
+    if (decisions[i].map_wall >= 0) {
+      MapWall& w = walls_[static_cast<std::size_t>(decisions[i].map_wall)];
+      w.seen_height = height_;
+      update_wall(w, obs[i]);
+    }
   std::vector<int> created(obs.size(), -1);
   for (std::size_t i = 0; i < obs.size(); ++i) {
     if (decisions[i].map_wall == WallDecision::kNew) {
       created[i] = add_wall(obs[i], obs, decisions, created);
       if (created[i] >= 0 && options_.right_angle_tolerance_deg > 0) square_up(walls_[static_cast<std::size_t>(created[i])]);
     }
-    else if (decisions[i].map_wall == WallDecision::kSkip) {
+    else if (decisions[i].map_wall == WallDecision::kSkip && !dropped[i]) {
       ++stats_.skipped;
       if (options_.right_angle_tolerance_deg > 0 && options_.right_angle_observations) square_observation(obs[i]);
     }
   }
+  outcome_.assign(obs.size(), -1);
+  for (std::size_t i = 0; i < obs.size(); ++i) outcome_[i] = decisions[i].map_wall >= 0 ? decisions[i].map_wall : created[i];
+  if (options_.bad_wall_scans > 0) judge_seen_through(obs);
 }
 
 void WallSlam::update_wall(MapWall& w, const Observation& o) {
@@ -286,6 +303,8 @@ int WallSlam::add_wall(const Observation& o, const std::vector<Observation>& all
     point_walls_[w.p[e]].push_back(w.id);
   }
   w.observations = 1;
+  w.created_utime = utime_;
+  w.seen_height = height_;
   walls_.push_back(w);
   rebin(w);
   ++stats_.walls_added;
@@ -426,6 +445,7 @@ msgs::map_t WallSlam::map_message(int64_t utime) const {
   }
   m.npoints = static_cast<int32_t>(m.points.size());
   for (const auto& w : walls_) {
+    if (w.removed) continue;
     msgs::map_wall_t mw{};
     mw.id = w.id;
     mw.p0 = w.p[0];
@@ -436,6 +456,17 @@ msgs::map_t WallSlam::map_message(int64_t utime) const {
     m.walls.push_back(mw);
   }
   m.nwalls = static_cast<int32_t>(m.walls.size());
+  for (const RemovedWall& r : removed_) {
+    msgs::removed_wall_t mr{};
+    mr.id = r.id;
+    mr.x0 = r.a.x();
+    mr.y0 = r.a.y();
+    mr.x1 = r.b.x();
+    mr.y1 = r.b.y();
+    mr.utime = r.utime;
+    m.removed.push_back(mr);
+  }
+  m.nremoved = static_cast<int32_t>(m.removed.size());
   return m;
 }
 

@@ -9,6 +9,7 @@
 // point ids; a corner is one point shared by two walls, so observing one
 // wall moves the other through the shared point.
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -74,6 +75,25 @@ struct WallSlamOptions {
   // Walls seen but not (yet) in the map measure the heading against the
   // axes the same way, once per tracked line.
   bool right_angle_observations = true;
+  // A map wall that other walls are seen through (rays to an observed wall
+  // cross it, well inside its ends, and end beyond it) in this many scans,
+  // and in more scans than it was itself seen in since, is not there: a
+  // vehicle that left, a fence, the crest of a slope (0: never judged).
+  int bad_wall_scans = 5;
+  // ... and over at least this share of its length, taken over those scans
+  // (two walls in line mapped as one are seen through the gap between them
+  // only: that is no reason to take both out).
+  double see_through_share = 0.5;
+  double see_through_margin = 0.5;  // m: inside the wall's ends, and beyond it
+  double see_through_width = 2.0;   // m of the wall the rays must cross (wider than a door)
+  // The laser plane is not level on rough ground, nor at the height a wall
+  // was seen from once the robot has climbed: a ray that has risen more
+  // than this (m) where it crosses the wall may pass over it, and a wall is
+  // not judged from more than this above or below where it was last seen.
+  double see_through_max_rise = 1.0;
+  // An observation this close (both ends, m) to the line of a removed wall,
+  // and along its extent, is not used: it is that wall again.
+  double removed_wall_distance = 0.5;
   double landmark_gate_chi2 = 13.8;
   double landmark_range_floor = 0.01;   // m
   double landmark_bearing_floor_deg = 0.11;
@@ -84,6 +104,21 @@ struct MapWall {
   int p[2] = {-1, -1};      // point ids
   bool real[2] = {false, false};
   int observations = 0;
+  int64_t created_utime = 0;
+  double seen_height = 0;      // the robot's height (dead-reckoned) when it was last observed
+  int seen_through = 0;        // scans in which other walls were seen through it
+  int seen_since_through = 0;  // scans in which it was seen itself, since the first of those
+  uint32_t through_bins = 0;   // which 32nds of its length were seen through
+  bool bad = false;            // judged not there (see WallSlamOptions::bad_wall_scans)
+  bool removed = false;        // taken out of the map without going back in time
+};
+
+// A map wall taken out of the map as it was when it was judged bad: later
+// observations of it are not used, and map pictures draw it.
+struct RemovedWall {
+  int id = -1;
+  Vec2 a = Vec2::Zero(), b = Vec2::Zero();
+  int64_t utime = 0;  // when it was judged bad
 };
 
 // What the association decided for each wall of a scan, so that one
@@ -116,6 +151,7 @@ struct WallSlamStats {
   // mean is 2 when the filter's covariances are right).
   double wall_nis_sum = 0;
   int64_t right_angle_updates = 0, right_angle_rejections = 0, right_angle_headings = 0;
+  int64_t seen_through = 0, bad_walls = 0, removed_observations = 0;
 };
 
 class WallSlam {
@@ -127,6 +163,21 @@ class WallSlam {
   void observe_walls(const core::msgs::wall_observations_t& walls);
   void observe_landmarks(const core::msgs::landmark_observations_t& obs);
   void global_update() { backend_->global_update(); }
+  // A copy of the whole state (the backend's estimate included).
+  std::unique_ptr<WallSlam> clone() const { return std::make_unique<WallSlam>(*this); }
+
+  // Walls judged bad and not handled yet, oldest first.
+  std::vector<int> bad_walls() const;
+  // Takes a wall out of the map where it is (its points stay in the
+  // estimate, unobserved): the repair when going back is not possible.
+  void remove_wall(int id);
+  // The removed walls whose observations are not to be used (replaces the list).
+  void set_removed(std::vector<RemovedWall> removed) { removed_ = std::move(removed); }
+  const std::vector<RemovedWall>& removed() const { return removed_; }
+  RemovedWall removal_of(int id) const;
+  // Per observation of the last walls message: the map wall it updated or
+  // started (-1: none).
+  const std::vector<int>& last_outcome() const { return outcome_; }
 
   // Brings the walls near the robot up to date (compressed filter) and
   // lists them; call after predict().
@@ -138,6 +189,7 @@ class WallSlam {
   void record_decisions(DecisionLog* log) { record_ = log; }
   void replay_decisions(const DecisionLog* log) { replay_ = log; }
   void trace_updates(UpdateTrace trace) { trace_ = std::move(trace); }
+  const UpdateTrace& update_trace() const { return trace_; }
 
   FilterBackend& backend() { return *backend_; }
   const FilterBackend& backend() const { return *backend_; }
@@ -199,8 +251,19 @@ class WallSlam {
   double wall_length(const MapWall& w) const;
   double off_square(const MapWall& a, const MapWall& b) const;
   void remember_landmark(int point);
+  // Observations on the line of a removed wall are dropped (kSkip).
+  void drop_removed(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions);
+  bool on_removed_line(const Observation& o) const;
+  // Counts, per map wall, the scans in which other walls were seen through it.
+  void judge_seen_through(const std::vector<Observation>& obs);
+  // Rays from `sensor` to the points `beyond` (world), which are `rise` (m)
+  // above the laser's height each (the tilted scan plane).
+  // Which 32nds of the wall the rays crossed (0: not seen through).
+  uint32_t seen_through(const MapWall& w, const Vec2& sensor, const std::vector<Vec2>& beyond,
+                        const std::vector<double>& rise) const;
+  double through_share(const MapWall& w) const;
 
-  std::unique_ptr<FilterBackend> backend_;
+  BackendCopy backend_;
   WallSlamOptions options_;
   double alpha_floor_, landmark_bearing_floor_, max_innovation_angle_;  // rad, from the options' degrees
   std::vector<MapWall> walls_;
@@ -213,12 +276,15 @@ class WallSlam {
   std::unordered_set<int> squared_tracks_;  // tracked lines that measured the heading
   WallSlamStats stats_;
   double pitch_ = 0, roll_ = 0;
+  double height_ = 0;  // m: the robot's height, dead-reckoned from the motions and the pitch
   DecisionLog* record_ = nullptr;
   const DecisionLog* replay_ = nullptr;
   UpdateTrace trace_;
   int64_t utime_ = 0;  // of the scan being processed
   int64_t relocalising_since_ = -1;  // utime, or -1 while the pose is confident
   bool relocalise_given_up_ = false;
+  std::vector<RemovedWall> removed_;
+  std::vector<int> outcome_;
   void trace(char kind, int feature, const Eigen::VectorXd& nu, const Eigen::MatrixXd& s, bool accepted) const;
 };
 

@@ -10,6 +10,7 @@ namespace wallslam::filters {
 
 class EkfBackend : public filters::FilterBackend {
  public:
+  std::unique_ptr<FilterBackend> clone() const override { return std::make_unique<EkfBackend>(*this); }
   void reset(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov) override;
   void predict(const Eigen::Vector3d& delta, const Eigen::Matrix3d& delta_cov) override;
   Eigen::Vector3d pose() const override { return x_.head<3>(); }

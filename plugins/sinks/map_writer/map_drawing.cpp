@@ -40,6 +40,9 @@ canvas::Figure map_figure(const MapScene& s) {
   for (const auto& p : s.map.points)
     if (p.landmark) landmarks.push_back(p.xy);
   f.segments(walls, st::map_wall(), "map walls");
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> removed;
+  for (const auto& r : s.map.removed) removed.emplace_back(r.a, r.b);
+  f.segments(removed, st::removed_wall(), "removed walls (seen through)");
   f.marks(real_ends, st::wall_end(), "seen wall ends");
   f.marks(landmarks, st::landmark(), "landmarks");
   if (s.covariance)

@@ -5,6 +5,8 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <unordered_map>
+#include <variant>
 #include <vector>
 
 #include "wallslam/clock.hpp"
@@ -49,6 +51,10 @@ class TrajectoryWriter : public Node {
             "Also a pose at every odometry message: the latest estimated pose composed with the odometry since "
             "(relation metrics on logs with sparse scans then measure the estimate, not interpolation)");
     s.subscribes_port<msgs::pose_t>("pose", "Estimated poses", false);
+    s.subscribes_port<msgs::pose_t>("corrections",
+                                    "Poses re-estimated after a filter went back in time (a repair): they replace "
+                                    "the poses of the same times; the files are then written at the end",
+                                    false);
     s.subscribes_port<msgs::odometry_t>("odometry", "Wheel odometry", false);
     s.subscribes_port<msgs::ground_truth_t>("ground_truth", "True poses (simulation)", false);
     return s;
@@ -65,20 +71,21 @@ class TrajectoryWriter : public Node {
         cov_ << "t,x,y,theta,cxx,cxy,cxt,cyy,cyt,ctt\n";
       }
       dense_ = p.get_bool("dense") && ctx.subscribes("odometry");
+      corrected_ = ctx.subscribes("corrections");
       ctx.subscribe<msgs::pose_t>("pose", [this](const msgs::pose_t& m) {
-        if (dense_) flush_dense_before(m.utime);
-        pose_->write(io::StampedPose::from_euler(utime_to_seconds(m.utime), m.x, m.y, 0.0, m.theta,
-                                                 m.pitch, m.roll));
-        if (cov_output_) write_covariance(m);
-        if (dense_) anchor_ = Anchor{{m.x, m.y, m.theta}, odometry_at_or_before(m.utime)};
+        if (corrected_) held_.emplace_back(m);
+        else on_pose(m);
+      });
+      ctx.subscribe<msgs::pose_t>("corrections", [this](const msgs::pose_t& m) {
+        corrections_[m.utime] = m;
+        ctx_.metrics().count("corrections");
       });
     }
     if (ctx.subscribes("odometry")) {
       odometry_ = std::make_unique<TumStream>(dir / p.get_string("odometry_file"));
       ctx.subscribe<msgs::odometry_t>("odometry", [this](const msgs::odometry_t& m) {
-        odometry_->write(io::StampedPose::from_euler(utime_to_seconds(m.utime), m.x, m.y, 0.0,
-                                                     m.theta, 0.0, 0.0));
-        if (dense_) waiting_.push_back(m);
+        if (corrected_) held_.emplace_back(m);
+        else on_odometry(m);
       });
     }
     if (ctx.subscribes("ground_truth")) {
@@ -91,6 +98,17 @@ class TrajectoryWriter : public Node {
   }
 
   void finish() override {
+    // The poses and odometry held for corrections go out now, in the order
+    // they came, each pose as last corrected.
+    for (const auto& h : held_) {
+      if (const auto* pose = std::get_if<msgs::pose_t>(&h)) {
+        auto fix = corrections_.find(pose->utime);
+        on_pose(fix == corrections_.end() ? *pose : fix->second);
+      } else {
+        on_odometry(std::get<msgs::odometry_t>(h));
+      }
+    }
+    held_.clear();
     if (dense_) flush_dense_before(std::numeric_limits<int64_t>::max());
     for (auto* stream : {pose_.get(), odometry_.get(), truth_.get()}) {
       if (!stream) continue;
@@ -105,6 +123,18 @@ class TrajectoryWriter : public Node {
   }
 
  private:
+  void on_pose(const msgs::pose_t& m) {
+    if (dense_) flush_dense_before(m.utime);
+    pose_->write(io::StampedPose::from_euler(utime_to_seconds(m.utime), m.x, m.y, 0.0, m.theta, m.pitch, m.roll));
+    if (cov_output_) write_covariance(m);
+    if (dense_) anchor_ = Anchor{{m.x, m.y, m.theta}, odometry_at_or_before(m.utime)};
+  }
+
+  void on_odometry(const msgs::odometry_t& m) {
+    odometry_->write(io::StampedPose::from_euler(utime_to_seconds(m.utime), m.x, m.y, 0.0, m.theta, 0.0, 0.0));
+    if (dense_) waiting_.push_back(m);
+  }
+
   void write_covariance(const msgs::pose_t& m) {
     char line[400];
     std::snprintf(line, sizeof line, "%.6f,%.6f,%.6f,%.9f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", utime_to_seconds(m.utime),
@@ -145,7 +175,9 @@ class TrajectoryWriter : public Node {
   }
 
   NodeContext& ctx_;
-  bool dense_ = false;
+  bool dense_ = false, corrected_ = false;
+  std::vector<std::variant<msgs::pose_t, msgs::odometry_t>> held_;
+  std::unordered_map<int64_t, msgs::pose_t> corrections_;  // by time: the last correction of each
   std::vector<msgs::odometry_t> waiting_;
   std::optional<Anchor> anchor_;
   std::optional<std::pair<int64_t, geometry::Pose2>> last_odometry_;

@@ -5,7 +5,9 @@
 // {"format": "wallslam-map", "version": 1, "utime": ..., "complete": true,
 //  "chain_depth": 1, "global_updates": 3,
 //  "points": [{"id": 7, "x": .., "y": .., "cov": [xx, xy, yy], "kind": "wall_end", "level": 0[, "label": 3]}, ...],
-//  "walls":  [{"id": 0, "points": [i, j], "end_real": [true, false], "observations": 12}, ...]}
+//  "walls":  [{"id": 0, "points": [i, j], "end_real": [true, false], "observations": 12}, ...]
+//  [, "removed": [{"id": 5, "a": [x, y], "b": [x, y], "utime": ...}, ...]]}
+// "removed": walls the filter judged not there (seen through) and took out.
 
 #include <Eigen/Core>
 #include <filesystem>
@@ -32,12 +34,19 @@ struct MapFileWall {
   int observations = 0;
 };
 
+struct MapFileRemovedWall {
+  int id = -1;
+  Eigen::Vector2d a = Eigen::Vector2d::Zero(), b = Eigen::Vector2d::Zero();
+  int64_t utime = 0;
+};
+
 struct MapFile {
   int64_t utime = 0;
   bool complete = true;
   int chain_depth = 0, global_updates = 0;
   std::vector<MapFilePoint> points;
   std::vector<MapFileWall> walls;
+  std::vector<MapFileRemovedWall> removed;
 
   Eigen::Vector2d end(const MapFileWall& w, int e) const { return points[static_cast<std::size_t>(w.points[e])].xy; }
 };

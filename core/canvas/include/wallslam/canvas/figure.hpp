@@ -47,6 +47,7 @@ inline Stroke truth() { return {kGrey, 4, Dash::Solid}; }        // broad and pa
 inline Stroke estimate() { return {kVermillion, 1.5, Dash::Solid}; }
 inline Stroke map_wall() { return {kBlue, 2.5, Dash::Solid}; }
 inline Stroke survey_wall() { return {kBlack, 1, Dash::Dashed}; }
+inline Stroke removed_wall() { return {kVermillion, 2, Dash::Dotted}; }  // judged not there
 inline Stroke region() { return {kPurple, 2, Dash::Dotted}; }
 inline Mark wall_end() { return {kOrange, 0.25, 3, false}; }
 inline Mark landmark() { return {kGreen, 0.3, 4, false}; }
