@@ -168,3 +168,62 @@ TEST(WallAssociation, AnOpenEndGrowsOnlyToWhatIsSeenContinuingTheWall) {
   EXPECT_EQ(slam.stats().extended_ends, 1);
   EXPECT_NEAR(far_end(slam), 6.0, 0.05);
 }
+
+TEST(WallAssociation, ScansWhoseProposedWallsAllFailSayTheFilterLostTrack) {
+  // The robot went 1 m back and 1 m right; its odometry says it stayed, and is sure of it.
+  const Eigen::Vector3d moved(-1, -1, 0);
+  auto drive = [&](WallSlam& slam, int scans) {
+    for (int k = 1; k <= scans; ++k) {
+      const int64_t t = 1000000 + 200000 * k;
+      slam.predict(stay(t, 1e-4, 1e-5));
+      slam.observe_walls(scan(t, {observe(moved, kAhead0, kAhead1, 0, false), observe(moved, kLeft0, kLeft1, 1, false)}));
+    }
+  };
+  WallSlam slam = mapped();
+  drive(slam, 9);
+  EXPECT_EQ(slam.stats().divergences, 0);
+  EXPECT_FALSE(slam.relocalising());
+  drive(slam, 1);
+  EXPECT_EQ(slam.stats().divergences, 1);
+  // Its pose is now uncertain enough that the map must pin it again.
+  EXPECT_GE(slam.position_sigma(), slam.options().relocalise_sigma);
+  EXPECT_TRUE(slam.relocalising());
+
+  WallSlamOptions off;
+  off.diverged_scans = 0;
+  WallSlam unjudged = mapped(off);
+  drive(unjudged, 20);
+  EXPECT_EQ(unjudged.stats().divergences, 0);
+  EXPECT_LT(unjudged.position_sigma(), 0.1);
+}
+
+TEST(WallAssociation, AWallSeenThroughIsJudgedBadAndADoorwayIsNot) {
+  // A wall 4 m behind the one ahead, seen through it: the one ahead is not there.
+  const Vec behind0(9, -3), behind1(9, 3);
+  WallSlam slam = mapped();
+  for (int k = 1; k <= 5; ++k) {
+    const int64_t t = 1000000 + 200000 * k;
+    slam.predict(stay(t, 1e-3, 1e-4));
+    EXPECT_TRUE(slam.bad_walls().empty()) << "scan " << k;
+    slam.observe_walls(scan(t, {observe(kOrigin, behind0, behind1, -1, true)}));
+  }
+  EXPECT_EQ(slam.bad_walls(), std::vector<int>{0});
+  slam.remove_wall(0);
+  EXPECT_TRUE(slam.bad_walls().empty());
+  // The same wall seen again is not used.
+  const int64_t before = slam.stats().wall_updates;
+  slam.predict(stay(2400000, 1e-3, 1e-4));
+  slam.observe_walls(scan(2400000, {observe(kOrigin, kAhead0, kAhead1, 0, false)}));
+  EXPECT_EQ(slam.stats().wall_updates, before);
+  EXPECT_EQ(slam.stats().removed_observations, 1);
+
+  // Through a doorway's width only (0.8 m of the room behind): no judgement.
+  WallSlam doorway = mapped();
+  for (int k = 1; k <= 20; ++k) {
+    const int64_t t = 1000000 + 200000 * k;
+    doorway.predict(stay(t, 1e-3, 1e-4));
+    doorway.observe_walls(scan(t, {observe(kOrigin, Vec(9, -0.4), Vec(9, 0.4), -1, false)}));
+  }
+  EXPECT_TRUE(doorway.bad_walls().empty());
+  EXPECT_EQ(doorway.stats().seen_through, 0);
+}

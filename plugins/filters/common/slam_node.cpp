@@ -160,6 +160,15 @@ void SlamNode::judge_scan(int64_t utime) {
   scan.position_sigma = slam_->position_sigma();
   updates_ = updates;
   if (auto lost = health_.after_scan(scan, slam_->options().relocalise_sigma)) ctx_.metrics().fault("lost_track", *lost);
+  if (st.divergences > divergences_reported_) {
+    divergences_reported_ = st.divergences;
+    char text[300];
+    std::snprintf(text, sizeof text,
+                  "at %.1f s of input no proposed map wall fitted in %d scans in a row: lost track; re-localising "
+                  "against the map (position sigma now %.2f m)",
+                  health_.seconds_since_start(utime), slam_->options().diverged_scans, scan.position_sigma);
+    ctx_.metrics().fault("diverged", text);
+  }
   if (st.relocalise_given_up > given_up_reported_) {
     given_up_reported_ = st.relocalise_given_up;
     char text[300];
@@ -198,6 +207,7 @@ void SlamNode::repair_metrics(core::NodeMetrics& m) const {
   const WallSlamStats& st = slam_->stats();
   m.count("seen_through", st.seen_through);
   m.count("removed_observations", st.removed_observations);
+  m.count("divergences", st.divergences);
   m.count("repairs", static_cast<int64_t>(repair_.repairs().size()));
   for (const RepairRecord& r : repair_.repairs()) {
     nlohmann::ordered_json j;

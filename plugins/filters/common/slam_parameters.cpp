@@ -55,6 +55,13 @@ const core::ParamTable<WallSlamOptions>& wall_slam_params() {
           .add("relocalise_patience_s", &O::relocalise_patience_s, "s",
                "Relocalising this long, mapping goes on from the uncertain pose (0: never)")
           .range(0, 1e6)
+          .add("diverged_scans", &O::diverged_scans, "scans",
+               "This many scans in a row whose proposed map walls (two at least) all fail: the filter has lost "
+               "track, says so, and re-localises (0: never judged)")
+          .range(0, 1e6)
+          .add("diverged_heading_sigma_deg", &O::diverged_heading_sigma_deg, "deg",
+               "Heading sigma added then (the position's is relocalise_sigma)")
+          .range(0, 180)
           .add("prior_range", &O::prior_range, "m", "Map walls within this distance go into the prior")
           .range(0, 1000)
           .add("lost_sigma", &O::lost_sigma, "m", "Position sigma beyond which the pose is reported lost")

@@ -13,6 +13,7 @@
 
 namespace wallslam::filters {
 
+namespace msgs = core::msgs;
 using geometry::angle_diff;
 
 std::optional<double> WallSlam::distance(const Observation& o, const MapWall& w) {
@@ -145,6 +146,25 @@ void WallSlam::track_relocalisation() {
     relocalise_given_up_ = true;
     ++stats_.relocalise_given_up;
   }
+}
+
+void WallSlam::track_consistency(const msgs::wall_observations_t& scan, const std::vector<char>& dropped,
+                                 int64_t updates_before) {
+  // While relocalising the guard is on already, and holds matches back itself.
+  if (options_.diverged_scans <= 0 || relocalising()) {
+    inconsistent_scans_ = 0;
+    return;
+  }
+  int proposed = 0;
+  for (std::size_t i = 0; i < scan.walls.size(); ++i)
+    if (!dropped[i] && scan.walls[i].map_id >= 0) ++proposed;
+  if (stats_.wall_updates > updates_before) inconsistent_scans_ = 0;
+  else if (proposed >= 2) ++inconsistent_scans_;
+  if (inconsistent_scans_ != options_.diverged_scans) return;
+  ++stats_.divergences;
+  // A zero motion with this noise: the pose's covariance grows, alike in both filters.
+  const double r = options_.relocalise_sigma, h = geometry::deg2rad(options_.diverged_heading_sigma_deg);
+  backend_->predict(Eigen::Vector3d::Zero(), Eigen::Vector3d(r * r, r * r, h * h).asDiagonal());
 }
 
 void WallSlam::require_support(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions) {

@@ -111,6 +111,7 @@ void WallSlam::observe_walls(const msgs::wall_observations_t& scan) {
     record_->resize(index + 1);
     (*record_)[index] = decisions;
   }
+  const int64_t updates_before = stats_.wall_updates;
   // Known walls first (in the order seen), then the new ones.
   for (std::size_t i = 0; i < obs.size(); ++i)
     if (decisions[i].map_wall >= 0) {
@@ -129,6 +130,7 @@ void WallSlam::observe_walls(const msgs::wall_observations_t& scan) {
       if (options_.right_angle_tolerance_deg > 0 && options_.right_angle_observations) square_observation(obs[i]);
     }
   }
+  track_consistency(scan, dropped, updates_before);
   outcome_.assign(obs.size(), -1);
   for (std::size_t i = 0; i < obs.size(); ++i) outcome_[i] = decisions[i].map_wall >= 0 ? decisions[i].map_wall : created[i];
   if (options_.bad_wall_scans > 0) judge_seen_through(obs);

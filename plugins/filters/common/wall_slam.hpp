@@ -61,6 +61,14 @@ struct WallSlamOptions {
   // (0: never): where nothing mapped can pin the pose (a long street seen
   // for the first time), holding new walls back would stop the map for good.
   double relocalise_patience_s = 30.0;
+  // A filter that has lost track: this many scans in a row in which the
+  // extractor found at least two of the prior's walls and not one of them
+  // fitted (0: never judged). It says so, and its pose covariance grows by
+  // relocalise_sigma (position) and `diverged_heading_sigma_deg`, so that
+  // the relocalisation guard holds new walls back until the map pins the
+  // pose again, instead of writing walls that cross the buildings.
+  int diverged_scans = 10;
+  double diverged_heading_sigma_deg = 5.0;
   double prior_range = 45.0;         // m: walls sent in the prior
   double lost_sigma = 5.0;           // m: position sigma beyond which the pose is "lost"
   // Buildings are mostly rectangular: a new wall within this angle of
@@ -152,6 +160,7 @@ struct WallSlamStats {
   double wall_nis_sum = 0;
   int64_t right_angle_updates = 0, right_angle_rejections = 0, right_angle_headings = 0;
   int64_t seen_through = 0, bad_walls = 0, removed_observations = 0;
+  int64_t divergences = 0;
 };
 
 class WallSlam {
@@ -238,6 +247,9 @@ class WallSlam {
   // Counts the time spent relocalising; past relocalise_patience_s the guard
   // stands down until the pose is confident again.
   void track_relocalisation();
+  // Counts the scans whose proposed map walls all failed; see diverged_scans.
+  void track_consistency(const core::msgs::wall_observations_t& scan, const std::vector<char>& dropped,
+                         int64_t updates_before);
   void update_wall(MapWall& w, const Observation& o);
   void update_endpoints(MapWall& w, const Observation& o);
   void extend_ends(MapWall& w, const Observation& o);
@@ -285,6 +297,7 @@ class WallSlam {
   bool relocalise_given_up_ = false;
   std::vector<RemovedWall> removed_;
   std::vector<int> outcome_;
+  int inconsistent_scans_ = 0;  // in a row
   void trace(char kind, int feature, const Eigen::VectorXd& nu, const Eigen::MatrixXd& s, bool accepted) const;
 };
 
