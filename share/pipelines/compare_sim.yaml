@@ -50,7 +50,7 @@ nodes:
   - name: map
     plugin: map_writer
     params: { world: ${WORLD|../worlds/mock_town.yaml} }
-    subscribes: { map: MAP, pose: POSE, ground_truth: GROUND_TRUTH }
+    subscribes: { map: MAP, pose: POSE, corrections: POSE_FIX, ground_truth: GROUND_TRUTH }
   - name: plot
     plugin: trajectory_plot
     params:

@@ -45,7 +45,7 @@ nodes:
   - name: map
     plugin: map_writer
     params: { world: ${WORLD|../worlds/lab_building.yaml} }
-    subscribes: { map: MAP, pose: POSE, ground_truth: GROUND_TRUTH }
+    subscribes: { map: MAP, pose: POSE, corrections: POSE_FIX, ground_truth: GROUND_TRUTH }
   - name: report
     plugin: explore_report
     params: { world: ${WORLD|../worlds/lab_building.yaml} }

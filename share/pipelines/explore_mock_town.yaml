@@ -48,7 +48,7 @@ nodes:
   - name: map
     plugin: map_writer
     params: { world: ${WORLD|../worlds/mock_town.yaml} }
-    subscribes: { map: MAP, pose: POSE, ground_truth: GROUND_TRUTH }
+    subscribes: { map: MAP, pose: POSE, corrections: POSE_FIX, ground_truth: GROUND_TRUTH }
   - name: report
     plugin: explore_report
     params: { world: ${WORLD|../worlds/mock_town.yaml} }

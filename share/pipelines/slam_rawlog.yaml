@@ -50,7 +50,7 @@ nodes:
   - name: map
     plugin: map_writer
     params: { px_per_m: 10 }
-    subscribes: { map: MAP, pose: POSE, scan: SCAN }
+    subscribes: { map: MAP, pose: POSE, corrections: POSE_FIX, scan: SCAN }
   - name: scene
     plugin: scene_writer
     subscribes: { map: MAP, pose: POSE, scan: SCAN }

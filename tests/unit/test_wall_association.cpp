@@ -205,7 +205,9 @@ TEST(WallAssociation, AWallSeenThroughIsJudgedBadAndADoorwayIsNot) {
     const int64_t t = 1000000 + 200000 * k;
     slam.predict(stay(t, 1e-3, 1e-4));
     EXPECT_TRUE(slam.bad_walls().empty()) << "scan " << k;
-    slam.observe_walls(scan(t, {observe(kOrigin, behind0, behind1, -1, true)}));
+    // The wall to the left is seen too: the pose agrees with the map.
+    slam.observe_walls(
+        scan(t, {observe(kOrigin, behind0, behind1, -1, true), observe(kOrigin, kLeft0, kLeft1, 1, false)}));
   }
   EXPECT_EQ(slam.bad_walls(), std::vector<int>{0});
   slam.remove_wall(0);
@@ -222,8 +224,10 @@ TEST(WallAssociation, AWallSeenThroughIsJudgedBadAndADoorwayIsNot) {
   for (int k = 1; k <= 20; ++k) {
     const int64_t t = 1000000 + 200000 * k;
     doorway.predict(stay(t, 1e-3, 1e-4));
-    doorway.observe_walls(scan(t, {observe(kOrigin, Vec(9, -0.4), Vec(9, 0.4), -1, false)}));
+    doorway.observe_walls(
+        scan(t, {observe(kOrigin, Vec(9, -0.4), Vec(9, 0.4), -1, false), observe(kOrigin, kLeft0, kLeft1, 1, false)}));
   }
+  EXPECT_GE(doorway.stats().wall_updates, 20);
   EXPECT_TRUE(doorway.bad_walls().empty());
   EXPECT_EQ(doorway.stats().seen_through, 0);
 }

@@ -155,11 +155,21 @@ void WallSlam::track_consistency(const msgs::wall_observations_t& scan, const st
     inconsistent_scans_ = 0;
     return;
   }
-  int proposed = 0;
+  // Two proposed walls whose normals (from the laser) differ by at least
+  // relocalise_min_angle_deg: walls at an angle, or on both sides (a
+  // corridor). When those all fail it is the pose; lines on one side that
+  // all fail may be bad features (the face of a slope seen at another
+  // range from another tilt).
+  std::vector<double> angles;
   for (std::size_t i = 0; i < scan.walls.size(); ++i)
-    if (!dropped[i] && scan.walls[i].map_id >= 0) ++proposed;
+    if (!dropped[i] && scan.walls[i].map_id >= 0) angles.push_back(scan.walls[i].alpha);
+  bool across = false;
+  const double min_angle = geometry::deg2rad(options_.relocalise_min_angle_deg);
+  for (std::size_t a = 0; a < angles.size() && !across; ++a)
+    for (std::size_t b = a + 1; b < angles.size() && !across; ++b)
+      across = std::abs(angle_diff(angles[a], angles[b])) >= min_angle;
   if (stats_.wall_updates > updates_before) inconsistent_scans_ = 0;
-  else if (proposed >= 2) ++inconsistent_scans_;
+  else if (across) ++inconsistent_scans_;
   if (inconsistent_scans_ != options_.diverged_scans) return;
   ++stats_.divergences;
   // A zero motion with this noise: the pose's covariance grows, alike in both filters.

@@ -133,7 +133,9 @@ void WallSlam::observe_walls(const msgs::wall_observations_t& scan) {
   track_consistency(scan, dropped, updates_before);
   outcome_.assign(obs.size(), -1);
   for (std::size_t i = 0; i < obs.size(); ++i) outcome_[i] = decisions[i].map_wall >= 0 ? decisions[i].map_wall : created[i];
-  if (options_.bad_wall_scans > 0) judge_seen_through(obs);
+  // Only from a pose the map agrees with: one that has lost track sees
+  // walls through buildings because it places them wrong.
+  if (options_.bad_wall_scans > 0 && stats_.wall_updates > updates_before && !relocalising()) judge_seen_through(obs);
 }
 
 void WallSlam::update_wall(MapWall& w, const Observation& o) {

@@ -62,8 +62,9 @@ struct WallSlamOptions {
   // for the first time), holding new walls back would stop the map for good.
   double relocalise_patience_s = 30.0;
   // A filter that has lost track: this many scans in a row in which the
-  // extractor found at least two of the prior's walls and not one of them
-  // fitted (0: never judged). It says so, and its pose covariance grows by
+  // extractor found at least two of the prior's walls, at an angle to each
+  // other or on both sides of the laser (normals relocalise_min_angle_deg
+  // apart), and not one of them fitted (0: never judged). It says so, and its pose covariance grows by
   // relocalise_sigma (position) and `diverged_heading_sigma_deg`, so that
   // the relocalisation guard holds new walls back until the map pins the
   // pose again, instead of writing walls that cross the buildings.
@@ -98,7 +99,7 @@ struct WallSlamOptions {
   // was seen from once the robot has climbed: a ray that has risen more
   // than this (m) where it crosses the wall may pass over it, and a wall is
   // not judged from more than this above or below where it was last seen.
-  double see_through_max_rise = 1.0;
+  double see_through_max_rise = 0.5;
   // An observation this close (both ends, m) to the line of a removed wall,
   // and along its extent, is not used: it is that wall again.
   double removed_wall_distance = 0.5;

@@ -1,6 +1,7 @@
 // map_writer: the filter's last map as map.json, map.png and map.svg (see
 // README.md).
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -41,6 +42,8 @@ class MapWriter : public Node {
     s.param("scan_every", 2, "scans", "With `scan` wired: draw the points of every n-th scan at its estimated pose").range(1, 1e6);
     s.subscribes_port<msgs::map_t>("map", "The filter's map (the last one received is written)");
     s.subscribes_port<msgs::pose_t>("pose", "Estimated poses", false);
+    s.subscribes_port<msgs::pose_t>("corrections", "Poses re-estimated after a repair: replace those of the same times",
+                                    false);
     s.subscribes_port<msgs::ground_truth_t>("ground_truth", "True poses", false);
     s.subscribes_port<msgs::laser_scan_t>("scan", "Laser scans, drawn as points under the map", false);
     return s;
@@ -51,6 +54,7 @@ class MapWriter : public Node {
     ctx.subscribe<msgs::pose_t>("pose", [this](const msgs::pose_t& m) {
       path_.push_back({m.utime, Pose2{m.x, m.y, m.theta}});
     });
+    ctx.subscribe<msgs::pose_t>("corrections", [this](const msgs::pose_t& m) { correct(m); });
     ctx.subscribe<msgs::ground_truth_t>("ground_truth", [this](const msgs::ground_truth_t& m) {
       truth_.push_back({m.utime, Pose2{m.x, m.y, m.yaw}});
     });
@@ -58,6 +62,13 @@ class MapWriter : public Node {
     ctx.subscribe<msgs::laser_scan_t>("scan", [this, every](const msgs::laser_scan_t& m) {
       if (scans_seen_++ % every == 0) scans_[m.utime] = scan_points(m);
     });
+  }
+
+  // The path is in time order; a correction replaces the pose of its time.
+  void correct(const msgs::pose_t& m) {
+    auto it = std::lower_bound(path_.begin(), path_.end(), m.utime,
+                               [](const Stamped& s, int64_t t) { return s.utime < t; });
+    if (it != path_.end() && it->utime == m.utime) it->pose = Pose2{m.x, m.y, m.theta};
   }
 
   void finish() override {
