@@ -14,6 +14,26 @@ ScanOutcome scan(int k, bool localised, bool relocalising) {
   return s;
 }
 
+TEST(SlamHealth, SaysEachDivergenceAndEachGiveUpOnce) {
+  SlamHealth health;
+  WallSlamStats stats;
+  const WallSlamOptions options;
+  health.after_scan(scan(0, true, false), 1.0);
+  EXPECT_TRUE(health.guard_faults(scan(0, true, false), stats, options).empty());
+  stats.divergences = 1;
+  const auto faults = health.guard_faults(scan(1, false, true), stats, options);
+  ASSERT_EQ(faults.size(), 1u);
+  EXPECT_EQ(faults[0].first, "diverged");
+  EXPECT_NE(faults[0].second.find("in 10 scans in a row"), std::string::npos) << faults[0].second;
+  EXPECT_TRUE(health.guard_faults(scan(2, false, true), stats, options).empty());  // said once
+  stats.relocalise_given_up = 1;
+  stats.divergences = 2;
+  const auto both = health.guard_faults(scan(3, false, true), stats, options);
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[1].first, "relocalise_gave_up");
+  EXPECT_NE(both[1].second.find("for 30 s"), std::string::npos) << both[1].second;
+}
+
 TEST(SlamHealth, SaysOnceWhenThePoseFirstBecomesTooUncertain) {
   SlamHealth health;
   EXPECT_FALSE(health.after_scan(scan(0, true, false), 1.0));

@@ -26,6 +26,30 @@ std::optional<std::string> SlamHealth::after_scan(const ScanOutcome& scan, doubl
   return std::string(text);
 }
 
+std::vector<std::pair<std::string, std::string>> SlamHealth::guard_faults(const ScanOutcome& scan,
+                                                                        const WallSlamStats& stats,
+                                                                        const WallSlamOptions& options) {
+  std::vector<std::pair<std::string, std::string>> faults;
+  char text[300];
+  if (stats.divergences > divergences_said_) {
+    divergences_said_ = stats.divergences;
+    std::snprintf(text, sizeof text,
+                  "at %.1f s of input no proposed map wall fitted in %d scans in a row: lost track; re-localising "
+                  "against the map (position sigma now %.2f m)",
+                  seconds_since_start(scan.utime), options.diverged_scans, scan.position_sigma);
+    faults.emplace_back("diverged", text);
+  }
+  if (stats.relocalise_given_up > given_up_said_) {
+    given_up_said_ = stats.relocalise_given_up;
+    std::snprintf(text, sizeof text,
+                  "nothing in the map pinned the pose for %.0f s (to %.1f s of input; position sigma %.2f m): mapping "
+                  "goes on from the uncertain pose",
+                  options.relocalise_patience_s, seconds_since_start(scan.utime), scan.position_sigma);
+    faults.emplace_back("relocalise_gave_up", text);
+  }
+  return faults;
+}
+
 std::string SlamHealth::failure(const WallSlamStats& stats, std::size_t map_walls) const {
   if (options_.min_localised_share <= 0 || scans_ < options_.min_scans) return "";
   const double share = static_cast<double>(localised_) / static_cast<double>(scans_);

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "wall_slam.hpp"
 #include "wallslam/metrics.hpp"
@@ -43,6 +45,12 @@ class SlamHealth {
   // trust a single match; nullopt otherwise.
   std::optional<std::string> after_scan(const ScanOutcome& scan, double relocalise_sigma);
 
+  // What the guards did in this scan, as (kind, message) faults, each new
+  // divergence ("diverged") and each time the relocalisation's patience ran
+  // out ("relocalise_gave_up") said once. Call after after_scan().
+  std::vector<std::pair<std::string, std::string>> guard_faults(const ScanOutcome& scan, const WallSlamStats& stats,
+                                                                const WallSlamOptions& options);
+
   int64_t localised_scans() const { return localised_; }
   int64_t relocalising_scans() const { return relocalising_; }
   int64_t relocalising_episodes() const { return episodes_; }
@@ -62,6 +70,7 @@ class SlamHealth {
   int64_t first_utime_ = -1;
   int64_t scans_ = 0, localised_ = 0, relocalising_ = 0, episodes_ = 0;
   bool was_relocalising_ = false;
+  int64_t divergences_said_ = 0, given_up_said_ = 0;
 };
 
 }  // namespace wallslam::filters

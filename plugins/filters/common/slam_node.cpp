@@ -160,24 +160,7 @@ void SlamNode::judge_scan(int64_t utime) {
   scan.position_sigma = slam_->position_sigma();
   updates_ = updates;
   if (auto lost = health_.after_scan(scan, slam_->options().relocalise_sigma)) ctx_.metrics().fault("lost_track", *lost);
-  if (st.divergences > divergences_reported_) {
-    divergences_reported_ = st.divergences;
-    char text[300];
-    std::snprintf(text, sizeof text,
-                  "at %.1f s of input no proposed map wall fitted in %d scans in a row: lost track; re-localising "
-                  "against the map (position sigma now %.2f m)",
-                  health_.seconds_since_start(utime), slam_->options().diverged_scans, scan.position_sigma);
-    ctx_.metrics().fault("diverged", text);
-  }
-  if (st.relocalise_given_up > given_up_reported_) {
-    given_up_reported_ = st.relocalise_given_up;
-    char text[300];
-    std::snprintf(text, sizeof text,
-                  "nothing in the map pinned the pose for %.0f s (to %.1f s of input; position sigma %.2f m): mapping "
-                  "goes on from the uncertain pose",
-                  slam_->options().relocalise_patience_s, health_.seconds_since_start(utime), scan.position_sigma);
-    ctx_.metrics().fault("relocalise_gave_up", text);
-  }
+  for (const auto& [kind, text] : health_.guard_faults(scan, st, slam_->options())) ctx_.metrics().fault(kind, text);
 }
 
 std::size_t SlamNode::live_walls() const {

@@ -74,7 +74,6 @@ class SlamNode : public core::Node {
   HeadingBiasObserver heading_bias_;
   SlamHealth health_;
   int64_t updates_ = 0;  // measurement updates applied before the current scan
-  int64_t given_up_reported_ = 0, divergences_reported_ = 0;
   // The scan being processed: its interval, the odometry's share of its
   // turn, and the heading right after its prediction.
   struct ScanTurn {
