@@ -64,3 +64,14 @@ TEST(FeatureRepair, ACopyOfTheFilterIsIndependentOfIt) {
   EXPECT_NEAR(copy->backend().pose().x(), 0.4, 1e-12);
   EXPECT_NE(&slam->backend(), &copy->backend());
 }
+
+TEST(FeatureRepair, AStateTooLargeToCopyKeepsNoCopies) {
+  RepairOptions options;
+  options.max_states = 2;  // the pose alone is 3
+  FeatureRepair repair(options);
+  auto slam = new_slam();
+  for (int k = 1; k <= 500; ++k) repair.predict(slam, step(int64_t{200000} * k));
+  EXPECT_TRUE(repair.outgrown());
+  EXPECT_EQ(repair.checkpoints(), 0u);
+  EXPECT_EQ(slam->stats().predictions, 500);
+}

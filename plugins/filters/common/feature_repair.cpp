@@ -8,7 +8,12 @@ namespace wallslam::filters {
 namespace msgs = core::msgs;
 
 void FeatureRepair::predict(std::unique_ptr<WallSlam>& slam, const msgs::motion_t& m) {
-  if (options_.enabled) {
+  if (options_.enabled && !outgrown_ && static_cast<double>(slam->backend().state_size()) > options_.max_states) {
+    outgrown_ = true;
+    checkpoints_.clear();
+    history_.clear();
+  }
+  if (options_.enabled && !outgrown_) {
     checkpoint_if_due(*slam, m.utime, first_input_ + history_.size());
     forget_old(m.utime);
     history_.emplace_back(m);
@@ -18,17 +23,17 @@ void FeatureRepair::predict(std::unique_ptr<WallSlam>& slam, const msgs::motion_
 
 void FeatureRepair::observe_walls(std::unique_ptr<WallSlam>& slam, const msgs::wall_observations_t& w) {
   slam->observe_walls(w);
-  if (options_.enabled) history_.emplace_back(Walls{w, slam->last_outcome()});
+  if (keeping()) history_.emplace_back(Walls{w, slam->last_outcome()});
   repair_bad_walls(slam, w.utime);
 }
 
 void FeatureRepair::observe_landmarks(std::unique_ptr<WallSlam>& slam, const msgs::landmark_observations_t& l) {
-  if (options_.enabled) history_.emplace_back(l);
+  if (keeping()) history_.emplace_back(l);
   slam->observe_landmarks(l);
 }
 
 void FeatureRepair::global_update(std::unique_ptr<WallSlam>& slam) {
-  if (options_.enabled) history_.emplace_back(GlobalUpdate{});
+  if (keeping()) history_.emplace_back(GlobalUpdate{});
   slam->global_update();
 }
 

@@ -22,6 +22,10 @@ struct RepairOptions {
   double checkpoint_every_s = 10;  // s of input between the newest copies of the whole state
   double window_s = 300;           // s: how far back a repair can go
   int max_per_scan = 4;            // repairs after one scan (each replay may find another)
+  // A copy costs the state's covariance: beyond this many states (about a
+  // quarter as many walls) no copies are kept, and bad walls are only taken
+  // out of the map.
+  double max_states = 2000;
 };
 
 // One repair, as metrics.json reports it.
@@ -49,6 +53,8 @@ class FeatureRepair {
   // what went out then.
   std::vector<core::msgs::pose_t> take_corrections() { return std::exchange(corrections_, {}); }
   std::size_t checkpoints() const { return checkpoints_.size(); }
+  // The state outgrew max_states: repairs are in place from then on.
+  bool outgrown() const { return outgrown_; }
 
  private:
   struct GlobalUpdate {};
@@ -63,7 +69,7 @@ class FeatureRepair {
     std::size_t input = 0;  // index (absolute) of the first input after it
   };
 
-  void record(Input input);
+  bool keeping() const { return options_.enabled && !outgrown_; }
   void checkpoint_if_due(const WallSlam& slam, int64_t utime, std::size_t next_input);
   void forget_old(int64_t utime);
   void repair_bad_walls(std::unique_ptr<WallSlam>& slam, int64_t utime);
@@ -81,6 +87,7 @@ class FeatureRepair {
   std::vector<RemovedWall> removed_;
   std::vector<RepairRecord> repairs_;
   std::vector<core::msgs::pose_t> corrections_;
+  bool outgrown_ = false;
 };
 
 }  // namespace wallslam::filters

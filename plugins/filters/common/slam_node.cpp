@@ -184,6 +184,12 @@ void SlamNode::report_repairs() {
     ctx_.metrics().fault("bad_wall", text);
   }
   for (const msgs::pose_t& p : repair_.take_corrections()) corrections_pub_.publish(p);
+  if (repair_.outgrown() && !outgrown_said_) {
+    outgrown_said_ = true;
+    ctx_.metrics().fault("repair_in_place", "the state outgrew repair_max_states (" +
+                                                std::to_string(slam_->backend().state_size()) +
+                                                " states): no more copies; bad walls are taken out where they are");
+  }
 }
 
 void SlamNode::repair_metrics(core::NodeMetrics& m) const {

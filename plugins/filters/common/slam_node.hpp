@@ -65,6 +65,7 @@ class SlamNode : public core::Node {
   std::unique_ptr<WallSlam> slam_;
   FeatureRepair repair_;
   std::size_t repairs_reported_ = 0;
+  bool outgrown_said_ = false;
   bool walls_wired_ = false, started_ = false;
   int64_t motion_utime_ = 0;    // time of the last prediction
   int64_t pending_pose_ = -1;   // a scan whose walls have not come yet

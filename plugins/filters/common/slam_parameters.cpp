@@ -159,7 +159,10 @@ const core::ParamTable<RepairOptions>& repair_params() {
           .add("repair_checkpoint_s", &R::checkpoint_every_s, "s", "Input time between copies of the whole state")
           .range(0.1, 1e6)
           .add("repair_window_s", &R::window_s, "s", "How far back a repair can go")
-          .range(0, 1e6);
+          .range(0, 1e6)
+          .add("repair_max_states", &R::max_states, "states",
+               "Beyond this many states no copies are kept (each costs the covariance): repairs are in place")
+          .range(0, 1e7);
   return table;
 }
 
