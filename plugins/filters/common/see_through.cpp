@@ -104,8 +104,15 @@ void WallSlam::judge_seen_through(const std::vector<Observation>& obs) {
       through[i] |= seen_through(walls_[i], sensor, beyond, rise);
     }
   }
-  for (MapWall& w : walls_) {
-    const auto i = static_cast<std::size_t>(w.id);
+  // Only the walls this scan saw or looked past have anything to count.
+  std::vector<int> touched = near;
+  for (int id : outcome_)
+    if (id >= 0) touched.push_back(id);
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  for (int id : touched) {
+    const auto i = static_cast<std::size_t>(id);
+    MapWall& w = walls_[i];
     if (seen[i] && w.seen_through > 0) ++w.seen_since_through;
     if (!through[i]) continue;
     ++w.seen_through;
@@ -114,6 +121,7 @@ void WallSlam::judge_seen_through(const std::vector<Observation>& obs) {
     if (w.seen_through >= options_.bad_wall_scans && w.seen_through > w.seen_since_through &&
         through_share(w) >= options_.see_through_share) {
       w.bad = true;
+      bad_.push_back(w.id);
       ++stats_.bad_walls;
     }
   }
@@ -121,8 +129,9 @@ void WallSlam::judge_seen_through(const std::vector<Observation>& obs) {
 
 std::vector<int> WallSlam::bad_walls() const {
   std::vector<int> out;
-  for (const MapWall& w : walls_)
-    if (w.bad && !w.removed) out.push_back(w.id);
+  for (int id : bad_)
+    if (!walls_[static_cast<std::size_t>(id)].removed) out.push_back(id);
+  std::sort(out.begin(), out.end());
   return out;
 }
 

@@ -297,6 +297,7 @@ class WallSlam {
   int64_t relocalising_since_ = -1;  // utime, or -1 while the pose is confident
   bool relocalise_given_up_ = false;
   std::vector<RemovedWall> removed_;
+  std::vector<int> bad_;  // walls judged bad, in the order judged (removed ones too)
   std::vector<int> outcome_;
   int inconsistent_scans_ = 0;  // in a row
   void trace(char kind, int feature, const Eigen::VectorXd& nu, const Eigen::MatrixXd& s, bool accepted) const;
