@@ -160,6 +160,7 @@ TEST(CekfEquivalence, EquivalentForEachInitialisationAndWithMergesOfTheOldestMap
     o.visible_map_max_points = 10;
     o.max_chain_depth = 3;  // the oldest maps merged along the way
     o.merge_work_per_step = 0;  // each merge at once
+    o.composed_map_max_points = 0;  // each local map into the oldest on its own
     filters::CekfBackend cekf(o);
     const DriveResult r = run(ekf, cekf, init, 500, 7);
     EXPECT_GT(cekf.merges(), 1);
@@ -186,6 +187,7 @@ TEST(CekfEquivalence, MergesSpreadOverManyStepsGiveTheSameAnswer) {
   o.visible_map_max_points = 10;
   o.max_chain_depth = 3;
   o.merge_work_per_step = 1;  // one column of the map per prediction
+  o.composed_map_max_points = 0;
   filters::CekfBackend cekf(o);
   const DriveResult r = run(ekf, cekf, InitMethod::Full, 600, 7);
   EXPECT_GT(cekf.merges(), 1);
@@ -196,6 +198,67 @@ TEST(CekfEquivalence, MergesSpreadOverManyStepsGiveTheSameAnswer) {
   EXPECT_TRUE(cekf.merging());
   expect_equal_states(ekf, cekf);
   EXPECT_FALSE(cekf.merging());
+}
+
+TEST(CekfEquivalence, LocalMapsComposedBeforeTheyAreMergedGiveTheSameAnswer) {
+  for (double work : {0.0, 1.0}) {
+    filters::EkfBackend ekf;
+    filters::CekfOptions o;
+    o.visible_map_max_points = 10;
+    o.max_chain_depth = 3;
+    o.merge_work_per_step = work;
+    o.composed_map_max_points = 30;  // about three local maps in one
+    filters::CekfBackend cekf(o);
+    const DriveResult r = run(ekf, cekf, InitMethod::Full, 600, 7);
+    EXPECT_GT(cekf.compositions(), 5) << "work " << work;
+    EXPECT_GT(cekf.merges(), 1) << "work " << work;
+    // Each merge takes in the points of several local maps: fewer merges
+    // than local maps beyond the chain's depth.
+    EXPECT_LT(cekf.merges(), cekf.visible_maps_started() / 2) << "work " << work;
+    EXPECT_GT(r.moved_up, 20);
+    EXPECT_LT(r.max_pose_diff, 1e-9) << "work " << work;
+    expect_equal_states(ekf, cekf);
+  }
+}
+
+bool same_full_state(const filters::CekfBackend& a, const filters::CekfBackend& b) {
+  Eigen::VectorXd xa, xb;
+  Eigen::MatrixXd pa, pb;
+  std::vector<int> ia, ib;
+  a.full_state(xa, pa, ia);
+  b.full_state(xb, pb, ib);
+  return ia == ib && xa.size() == xb.size() && pa.size() == pb.size() && (xa.array() == xb.array()).all() &&
+         (pa.array() == pb.array()).all();
+}
+
+TEST(CekfEquivalence, AMergeOnItsOwnThreadGivesTheSameBitsAtTheSameStep) {
+  filters::CekfOptions o;
+  o.visible_map_max_points = 10;
+  o.max_chain_depth = 3;
+  o.merge_work_per_step = 1;  // a column per step: the merge is under way at every check
+  o.composed_map_max_points = 30;
+  o.merge_in_background = false;
+  filters::EkfBackend ekf_a, ekf_b;
+  filters::CekfBackend sliced(o);
+  o.merge_in_background = true;
+  filters::CekfBackend threaded(o);
+  run(ekf_a, sliced, InitMethod::Full, 600, 7);
+  run(ekf_b, threaded, InitMethod::Full, 600, 7);
+  EXPECT_GT(threaded.merges(), 1);
+  EXPECT_EQ(threaded.merges(), sliced.merges());
+  EXPECT_EQ(threaded.merging_steps(), sliced.merging_steps());
+  ASSERT_TRUE(threaded.merging());
+  EXPECT_TRUE((threaded.pose().array() == sliced.pose().array()).all());
+  // A copy taken while the thread works waits for it and goes on alike.
+  filters::CekfBackend copy = threaded;
+  const Eigen::Matrix3d q = Eigen::Vector3d(1e-4, 4e-5, 2e-5).asDiagonal();
+  while (sliced.merging()) {
+    for (filters::CekfBackend* f : {&sliced, &threaded, &copy}) f->predict({0.1, 0, 0.01}, q);
+    ASSERT_EQ(threaded.merging(), sliced.merging());
+    ASSERT_EQ(copy.merging(), sliced.merging());
+  }
+  EXPECT_TRUE(same_full_state(threaded, sliced));
+  EXPECT_TRUE(same_full_state(copy, sliced));
 }
 
 TEST(CekfEquivalence, UpdateCostDependsOnTheVisibleMapOnly) {

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <stdexcept>
+#include <cmath>
 
 #include "wallslam/geometry/angles.hpp"
 
@@ -28,9 +29,10 @@ MatrixXd folded_covariance(const MatrixXd& p_bb0, const MatrixXd& p_a0b, const M
 }  // namespace
 
 void CekfBackend::reset(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov) {
+  worker_.join();
+  merge_.reset();
   levels_.clear();
   top_.clear();
-  merge_.reset();
   Level vm;
   vm.x = pose;
   vm.p = cov;
@@ -51,7 +53,7 @@ void CekfBackend::predict(const Eigen::Vector3d& delta, const Eigen::Matrix3d& d
   // Phi = J Phi, J being the identity on the points.
   if (a.tracks) a.phi.topRows(3) = (s.j_pose * a.phi.topRows(3)).eval();
   ++steps_;
-  if (merge_) advance_merge(options_.merge_work_per_step);
+  if (merge_) advance_merge();
 }
 
 filters::Vec2 CekfBackend::point(int id) const {
@@ -103,7 +105,7 @@ void CekfBackend::start_new_visible_map() {
   levels_.push_back(std::move(vm));
   ++visible_maps_;
   max_depth_seen_ = std::max(max_depth_seen_, chain_depth());
-  if (chain_depth() > options_.max_chain_depth && !merge_) begin_merge();
+  shorten_chain();
 }
 
 MatrixXd CekfBackend::initial_rows(const Level& father, int id, const Level& level) const {
@@ -143,16 +145,21 @@ void CekfBackend::append(Level& level, const std::vector<int>& ids, const Vector
 void CekfBackend::bring_into(std::size_t k, int id) {
   const Level& father = levels_[k - 1];
   Level& level = levels_[k];
-  const MatrixXd r0 = initial_rows(father, id, level);  // P_{i,A0}
+  // Only the level's initial states (the pose, the points it took from its
+  // father) correlate with the point at the level's start; its matrices are
+  // read on them alone.
+  const std::vector<Index> init = state_indices(level, from_father_ids(level));
+  const MatrixXd r0 = initial_rows(father, id, level)(Eigen::all, init);  // P_{i,A0}
   const MatrixXe r0e = r0.cast<long double>();
-  const Index fi = father.at.at(id);
-  const filters::Vec2 x = father.x.segment<2>(fi) + (r0e * level.info.theta()).cast<double>();
-  const MatrixXd p_col = level.phi * r0.transpose();
-  const MatrixXe r0_psi = r0e * level.info.psi();
+  const Index fi = father.at.at(id), n = level.size();
+  const filters::Vec2 x = father.x.segment<2>(fi) + (r0e * level.info.theta()(init)).cast<double>();
+  const MatrixXd p_col = level.phi(Eigen::all, init) * r0.transpose();
+  const MatrixXe r0_psi = r0e * level.info.psi_block(init);
   const Eigen::Matrix2d p_ii =
       (father.p.block<2, 2>(fi, fi).cast<long double>() - r0_psi * r0e.transpose()).cast<double>();
-  MatrixXd phi_row(2, level.size() + 2);
-  phi_row << -r0_psi.cast<double>(), MatrixXd::Identity(2, 2);
+  MatrixXd phi_row = MatrixXd::Zero(2, n + 2);
+  phi_row(Eigen::all, init) = -r0_psi.cast<double>();
+  phi_row.rightCols<2>().setIdentity();
   append(level, {id}, x, p_col, p_ii, phi_row, true);
 }
 
@@ -288,70 +295,200 @@ CekfBackend::FoldStart CekfBackend::fold_start(const Level& father, const Level&
       s.b_idx.push_back(father.at.at(id));
       s.b_idx.push_back(father.at.at(id) + 1);
     }
-  const Index na = son.size(), nb = static_cast<Index>(s.b_idx.size());
-  s.p_a0b = MatrixXd::Zero(na, nb);
-  s.p_a0b.topRows(3) = father.p(std::vector<Index>{0, 1, 2}, s.b_idx);
-  for (std::size_t m = 0; m < son.members.size(); ++m) {
-    const int id = son.members[m];
-    if (!son.from_father.count(id)) continue;
-    const Index fi = father.at.at(id);
-    s.p_a0b.middleRows<2>(3 + 2 * static_cast<Index>(m)) = father.p(std::vector<Index>{fi, fi + 1}, s.b_idx);
-  }
+  // The son's states at its start that the father holds (the pose, the
+  // points moved up), and the same states in the father.
+  const std::vector<int> moved = from_father_ids(son);
+  s.a0_rows = state_indices(son, moved);
+  s.a0_in_father = state_indices(father, moved);
+  s.p_a0b = father.p(s.a0_in_father, s.b_idx);
   Level& f = s.folded;
   f.members = son.members;
   f.members.insert(f.members.end(), s.b_ids.begin(), s.b_ids.end());
   for (std::size_t m = 0; m < f.members.size(); ++m) f.at[f.members[m]] = 3 + 2 * static_cast<Index>(m);
-  f.x.resize(na + nb);
-  f.x << son.x, father.x(s.b_idx) + (s.p_a0b.cast<long double>().transpose() * son.info.theta()).cast<double>();
+  const LongVector theta_a0 = son.info.theta()(s.a0_rows);
+  f.x.resize(son.size() + static_cast<Index>(s.b_idx.size()));
+  f.x << son.x, father.x(s.b_idx) + (s.p_a0b.cast<long double>().transpose() * theta_a0).cast<double>();
   f.tracks = false;
   return s;
 }
 
+CekfBackend::Level CekfBackend::fold(const Level& father, const Level& son) const {
+  FoldStart s = fold_start(father, son);
+  const MatrixXd p_ab = son.phi(Eigen::all, s.a0_rows) * s.p_a0b;
+  const MatrixXd p_bb = folded_covariance(father.p(s.b_idx, s.b_idx), s.p_a0b, s.p_a0b, son.info.psi_block(s.a0_rows));
+  Level f = std::move(s.folded);
+  f.p.resize(f.x.size(), f.x.size());
+  f.p << son.p, p_ab, p_ab.transpose(), p_bb;
+  filters::symmetrize(f.p);
+  return f;
+}
+
 CekfBackend::Level CekfBackend::collapse() const {
   Level f = levels_.front();
-  for (std::size_t k = 1; k < levels_.size(); ++k) {
-    const Level& l = levels_[k];
-    FoldStart s = fold_start(f, l);
-    const MatrixXd p_ab = l.phi * s.p_a0b;
-    const MatrixXd p_bb = folded_covariance(f.p(s.b_idx, s.b_idx), s.p_a0b, s.p_a0b, l.info.psi());
-    Level next = std::move(s.folded);
-    next.p.resize(next.x.size(), next.x.size());
-    next.p << l.p, p_ab, p_ab.transpose(), p_bb;
-    filters::symmetrize(next.p);
-    f = std::move(next);
-  }
+  for (std::size_t k = 1; k < levels_.size(); ++k) f = fold(f, levels_[k]);
   return f;
+}
+
+CekfBackend::Level CekfBackend::compose(const Level& father, const Level& son) const {
+  // The father's initial states (those its matrices act on), in the
+  // father and in the composed map, and the son's, in the father and in
+  // the son.
+  const std::vector<int> father_moved = from_father_ids(father), son_moved = from_father_ids(son);
+  const std::vector<Index> i_f = state_indices(father, father_moved);
+  const std::vector<Index> sigma = state_indices(father, son_moved), i_s = state_indices(son, son_moved);
+  Level c = fold(father, son);
+  const std::vector<Index> i_c = state_indices(c, father_moved);
+  const std::vector<Index> b_idx = [&] {
+    std::vector<Index> b;
+    for (int id : father.members)
+      if (!son.at.count(id)) b.insert(b.end(), {father.at.at(id), father.at.at(id) + 1});
+    return b;
+  }();
+  const MatrixXd phi_sigma = father.phi(sigma, i_f);
+  const MatrixXe phi_sigma_e = phi_sigma.cast<long double>();
+  const MatrixXe psi_s_phi = son.info.psi_block(i_s) * phi_sigma_e;
+  const Index n_c = c.size(), n_s = son.size();
+  // Phi: the son's states through the son's Phi and the father's rows at
+  // the son's start; the father's other states as the fold moved them
+  // (P_jB - P_j,S0 Psi_s P_S0,B). Columns of states the map did not start
+  // with act on nothing; they stay those of the identity.
+  c.phi = MatrixXd::Identity(n_c, n_c);
+  c.phi(Eigen::seqN(0, n_s), i_c) = son.phi(Eigen::all, i_s) * phi_sigma;
+  c.phi(Eigen::seqN(n_s, n_c - n_s), i_c) =
+      (father.phi(b_idx, i_f).cast<long double>() - father.p(b_idx, sigma).cast<long double>() * psi_s_phi)
+          .cast<double>();
+  LongMatrix psi = LongMatrix::Zero(n_c, n_c);
+  psi(i_c, i_c) = father.info.psi_block(i_f) + phi_sigma_e.transpose() * psi_s_phi;
+  LongVector theta = LongVector::Zero(n_c);
+  theta(i_c) = father.info.theta()(i_f) + phi_sigma_e.transpose() * son.info.theta()(i_s);
+  c.info.assign(psi, theta);
+  c.tracks = true;
+  c.from_father.insert(father_moved.begin(), father_moved.end());
+  return c;
+}
+
+std::vector<int> CekfBackend::from_father_ids(const Level& level) const {
+  std::vector<int> ids;
+  for (int id : level.members)
+    if (level.from_father.count(id)) ids.push_back(id);
+  return ids;
+}
+
+std::size_t CekfBackend::union_points(std::size_t k) const {
+  const Level& son = levels_[k + 1];
+  return levels_[k].members.size() + son.members.size() - son.from_father.size();
+}
+
+double CekfBackend::composition_work(std::size_t k) const {
+  const Level &father = levels_[k], &son = levels_[k + 1];
+  const double r_f = 3.0 + 2.0 * static_cast<double>(father.from_father.size());
+  const double r_s = 3.0 + 2.0 * static_cast<double>(son.from_father.size());
+  const double b = static_cast<double>(father.size()) - r_s;
+  // The fold's P_BB and P_AB, the father's other rows of Phi, and Psi.
+  return b * b * r_s + double(son.size()) * r_s * b + b * r_s * r_f + r_f * r_f * r_s;
+}
+
+void CekfBackend::compose_at(std::size_t k) {
+  levels_[k] = compose(levels_[k], levels_[k + 1]);
+  levels_.erase(levels_.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+  for (auto& [id, level] : top_)
+    if (level > k) --level;
+  ++compositions_;
+}
+
+void CekfBackend::shorten_chain() {
+  if (chain_depth() <= options_.max_chain_depth) return;
+  const auto cap = static_cast<std::size_t>(options_.composed_map_max_points);
+  const std::size_t last_frozen = levels_.size() - 2;
+  // Small enough together, and cheap enough to compose in one step (a
+  // map that took in many points of the oldest has large matrices to
+  // compose: it goes into the oldest as it is).
+  const double work_max = options_.composition_work_max > 0 ? options_.composition_work_max : HUGE_VAL;
+  const auto fits = [&](std::size_t k) {
+    return cap > 0 && k + 1 <= last_frozen && union_points(k) <= cap && composition_work(k) <= work_max;
+  };
+  // The oldest local map is full: into the oldest map with it.
+  if (!merge_ && !fits(1)) begin_merge();
+  // Maps a merge under way holds are left alone.
+  for (std::size_t k = merge_ ? 2 : 1; k + 1 <= last_frozen; ++k)
+    if (fits(k)) {
+      compose_at(k);
+      return;
+    }
 }
 
 void CekfBackend::begin_merge() {
   Merge m;
   m.son = levels_[1];
   m.start = fold_start(levels_[0], m.son);
-  m.psi_e = m.son.info.psi();
-  const Index n = m.start.folded.x.size();
+  m.psi_e = m.son.info.psi_block(m.start.a0_rows);
+  m.phi_a0 = m.son.phi(Eigen::all, m.start.a0_rows);
+  const Index na = m.son.size(), nb = static_cast<Index>(m.start.b_idx.size()), n = na + nb;
   m.start.folded.p.resize(n, n);
+  // The slices: a column of B costs its P_AB (na r), Psi P_A0B (r^2) and
+  // P_BB on and below the diagonal (the columns left, times r).
+  const double r = static_cast<double>(m.start.a0_rows.size()), work = options_.merge_work_per_step;
+  for (Index done = 0; done < nb;) {
+    const Index left = nb - done;
+    const double per_column = double(na) * r + r * r + double(left) * r;
+    const Index w = work > 0 ? std::clamp(static_cast<Index>(work / per_column), Index(1), left) : left;
+    m.offsets.push_back(done);
+    m.widths.push_back(w);
+    done += w;
+  }
+  if (m.widths.empty()) {
+    m.offsets.push_back(0);
+    m.widths.push_back(0);
+  }
   merge_ = std::move(m);
   ++merges_;
-  advance_merge(options_.merge_work_per_step);
+  if (options_.merge_in_background && merge_->widths.size() > 1) {
+    // The oldest map's covariance stays where it is (no map is written
+    // below the merge while it runs); the slices write apart.
+    Merge* job = &*merge_;
+    const Eigen::Map<const MatrixXd> root(levels_[0].p.data(), levels_[0].p.rows(), levels_[0].p.cols());
+    worker_.start([job, root] {
+      while (take_slice(*job, root)) {
+      }
+    });
+  }
+  advance_merge();
 }
 
-void CekfBackend::advance_merge(double work) {
-  Merge& m = *merge_;
+bool CekfBackend::take_slice(Merge& m, const Eigen::Ref<const MatrixXd>& root_p) {
+  const std::size_t i = m.taken.next();
+  if (i >= m.widths.size()) return false;
+  merge_slice(m, root_p, i);
+  return true;
+}
+
+void CekfBackend::merge_slice(Merge& m, const Eigen::Ref<const MatrixXd>& root_p, std::size_t i) {
   FoldStart& f = m.start;
-  const Index na = m.son.size(), nb = static_cast<Index>(f.b_idx.size()), left = nb - m.done;
-  // A column of B costs its P_AB (na^2), Psi P_A0B (na^2) and P_BB (nb na).
-  const double per_column = 2.0 * double(na) * double(na) + double(nb) * double(na);
-  const Index w = work > 0 ? std::clamp(static_cast<Index>(work / per_column), Index(1), std::max(left, Index(1))) : left;
-  if (w > 0 && left > 0) {
-    const Index c0 = m.done;
-    const std::vector<Index> cols(f.b_idx.begin() + c0, f.b_idx.begin() + c0 + w);
-    const MatrixXd slice = f.p_a0b.middleCols(c0, w);
-    f.folded.p.block(0, na + c0, na, w) = m.son.phi * slice;
-    f.folded.p.block(na, na + c0, nb, w) = folded_covariance(levels_[0].p(f.b_idx, cols), f.p_a0b, slice, m.psi_e);
-    m.done += w;
-    ++merging_steps_;
-  }
-  if (m.done == nb) finish_merge();
+  const Index na = m.son.size(), nb = static_cast<Index>(f.b_idx.size()), c0 = m.offsets[i], w = m.widths[i],
+              left = nb - c0;
+  if (w <= 0 || left <= 0) return;
+  const std::vector<Index> rows(f.b_idx.begin() + c0, f.b_idx.end()), cols(rows.begin(), rows.begin() + w);
+  const MatrixXd slice = f.p_a0b.middleCols(c0, w);
+  f.folded.p.block(0, na + c0, na, w) = m.phi_a0 * slice;
+  // P_BB is symmetric: the slice's columns from the diagonal down, and
+  // their mirror in the rows above.
+  auto lower = f.folded.p.block(na + c0, na + c0, left, w);
+  lower = folded_covariance(root_p(rows, cols), f.p_a0b.rightCols(left), slice, m.psi_e);
+  f.folded.p.block(na + c0, na + c0 + w, w, left - w) = lower.bottomRows(left - w).transpose();
+}
+
+void CekfBackend::advance_merge() {
+  Merge& m = *merge_;
+  ++m.steps;
+  ++merging_steps_;
+  // The pace of the slices on the scan path: by a merge's n-th step, n
+  // slices begun. A worker ahead of it leaves this step nothing to do; one
+  // behind gets help, a slice per step, so that no step waits for more than
+  // the slice the worker is on.
+  if (m.taken.value() < m.steps) take_slice(m, levels_[0].p);
+  if (m.steps < m.widths.size()) return;
+  worker_.finish();
+  finish_merge();
 }
 
 void CekfBackend::finish_merge() {
@@ -359,19 +496,18 @@ void CekfBackend::finish_merge() {
   merge_.reset();
   Level& merged = m.start.folded;
   const Index na = m.son.size(), nb = static_cast<Index>(m.start.b_idx.size());
-  // P_BB came column slice by column slice, each from the same formula:
-  // symmetric to rounding, and not averaged here, which would touch all of
-  // it in one step.
+  // P_BB came column slice by column slice, symmetric by construction.
   merged.p.topLeftCorner(na, na) = m.son.p;
   merged.p.bottomLeftCorner(nb, na) = merged.p.topRightCorner(na, nb).transpose();
   levels_.erase(levels_.begin(), levels_.begin() + 2);
   levels_.insert(levels_.begin(), std::move(merged));
   for (auto& [id, level] : top_) level = level <= 1 ? 0 : level - 1;
-  if (chain_depth() > options_.max_chain_depth) begin_merge();
+  shorten_chain();
 }
 
 void CekfBackend::global_update() {
   ++global_updates_;
+  worker_.join();
   merge_.reset();  // the collapse does all of it
   if (levels_.size() == 1) return;
   Level full = collapse();

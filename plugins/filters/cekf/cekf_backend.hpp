@@ -20,10 +20,12 @@
 
 #include <algorithm>
 #include <optional>
+#include <type_traits>
 #include <unordered_map>
 #include <unordered_set>
 
 #include "information_sum.hpp"
+#include "merge_worker.hpp"
 #include "filter_backend.hpp"
 
 namespace wallslam::filters {
@@ -34,11 +36,29 @@ struct CekfOptions {
   // Multiply-adds of that merge done per prediction, so that no step pays
   // for all of it (0: the whole merge in the step that needs it).
   double merge_work_per_step = 3e7;
+  // The merge's slices done by a thread of their own instead, the result
+  // taken at the step the last slice would have been done in (the same
+  // answer at the same step either way).
+  bool merge_in_background = true;
+  // Two adjacent local maps above the oldest are composed into one (it
+  // relates to their father as both did in turn) while their union holds
+  // at most this many points, so that the oldest map takes in many at a
+  // time (0: never; each local map is merged into it on its own).
+  int composed_map_max_points = 600;
+  // ... and while composing them costs at most this many multiply-adds,
+  // done in one step (0: no bound).
+  double composition_work_max = 3e7;
 };
 
 class CekfBackend : public filters::FilterBackend {
  public:
   explicit CekfBackend(CekfOptions options = {}) : options_(options) {}
+  // A copy waits for the source's merge worker (worker_ is copied before
+  // the merge it works on); the filter's own worker is done with before its
+  // maps go.
+  CekfBackend(const CekfBackend&) = default;
+  CekfBackend& operator=(const CekfBackend&) = delete;
+  ~CekfBackend() override { worker_.join(); }
   std::unique_ptr<FilterBackend> clone() const override { return std::make_unique<CekfBackend>(*this); }
 
   void reset(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov) override;
@@ -77,6 +97,7 @@ class CekfBackend : public filters::FilterBackend {
   int max_chain_depth_seen() const { return max_depth_seen_; }
   int visible_maps_started() const { return visible_maps_; }
   int merges() const { return merges_; }
+  int compositions() const { return compositions_; }
   int merging_steps() const { return merging_steps_; }  // predictions that did part of a merge
   bool merging() const { return merge_.has_value(); }
 
@@ -96,6 +117,9 @@ class CekfBackend : public filters::FilterBackend {
     InformationSum info;
     Eigen::Index size() const { return x.size(); }
   };
+  // A merge's worker reads the oldest map's covariance in place: the chain
+  // growing must move its maps, never copy them.
+  static_assert(std::is_nothrow_move_constructible_v<Level>);
 
   Level& visible() { return levels_.back(); }
   const Level& visible() const { return levels_.back(); }
@@ -113,15 +137,29 @@ class CekfBackend : public filters::FilterBackend {
   Level collapse() const;
   // What folding `son` into its `father` starts from: B (the father's points
   // the son does not hold, and their states there), P_{A0,B} (the son's
-  // states at its start against B; zero rows for its new points), and the
-  // folded map's members and mean; its covariance is still to be filled.
+  // states at its start against B) and the folded map's members and mean;
+  // its covariance is still to be filled. P_{A0,B} is zero on the rows of
+  // the son's new points (no correlation at its start), so only the others
+  // are kept: the pose and the points moved up from the father, `a0_rows`
+  // of the son's states. The fold's products are of their number, not of
+  // the son's size.
   struct FoldStart {
     std::vector<int> b_ids;
     std::vector<Eigen::Index> b_idx;
-    Eigen::MatrixXd p_a0b;
+    std::vector<Eigen::Index> a0_rows, a0_in_father;
+    Eigen::MatrixXd p_a0b;  // a0_rows x B
     Level folded;
   };
   FoldStart fold_start(const Level& father, const Level& son) const;
+  // The son folded into its father: the son's states and the father's
+  // others, all at the son's end, with their covariance (no matrices).
+  Level fold(const Level& father, const Level& son) const;
+  // The members moved up from the father, in the level's order.
+  std::vector<int> from_father_ids(const Level& level) const;
+  // Points of local maps k and k + 1 together.
+  std::size_t union_points(std::size_t k) const;
+  // Multiply-adds of composing them.
+  double composition_work(std::size_t k) const;
 
   // The oldest two maps folded into one: the first step of the collapse,
   // done a slice of B's columns per prediction while the chain goes on.
@@ -131,19 +169,45 @@ class CekfBackend : public filters::FilterBackend {
   struct Merge {
     Level son;
     FoldStart start;             // its `folded` p filled column slice by slice
-    LongMatrix psi_e;            // the son's Psi, both triangles
-    Eigen::Index done = 0;       // B's columns finished
+    LongMatrix psi_e;            // the son's Psi on a0_rows, both triangles
+    Eigen::MatrixXd phi_a0;      // the son's Phi, columns a0_rows
+    // The slices, from the work per step: each one's first column of B and
+    // its number of columns. Slices write apart, so the worker and the scan
+    // path may each do some.
+    std::vector<Eigen::Index> offsets, widths;
+    SliceCounter taken;          // slices begun, by either
+    std::size_t steps = 0;       // steps of the filter since the merge began
   };
+  // Slice i: its columns of P_AB, and of P_BB from the diagonal down with
+  // their mirror. Reads the oldest map's covariance, which does not change
+  // while a merge is under way.
+  static void merge_slice(Merge& m, const Eigen::Ref<const Eigen::MatrixXd>& root_p, std::size_t i);
+  // Begins the next slice nobody has begun and does it; false when none is left.
+  static bool take_slice(Merge& m, const Eigen::Ref<const Eigen::MatrixXd>& root_p);
+  // Local maps `k` and `k + 1` (neither the oldest nor the visible map)
+  // as one local map whose matrices relate it to map k's father: the
+  // fold of the two gives its states at its end; Phi, Psi and theta
+  // compose (theta = theta_k + Phi_s' theta_s, Psi = Psi_k + Phi_s' Psi_s
+  // Phi_s, Phi_s the rows of Phi_k at the son's initial states), on the
+  // initial states of map k, the only ones they act on.
+  Level compose(const Level& father, const Level& son) const;
+  void compose_at(std::size_t k);
+  // Composes the two oldest free local maps while their union is small
+  // enough, then starts merging the oldest two maps if the chain is still
+  // too deep.
+  void shorten_chain();
   void begin_merge();
-  void advance_merge(double work);
+  void advance_merge();
   void finish_merge();
 
   CekfOptions options_;
   std::vector<Level> levels_;            // oldest first; the last is the visible map
   std::unordered_map<int, std::size_t> top_;  // point id -> highest level holding it
   int next_id_ = 0;
+  MergeWorker worker_;  // before merge_: a copy waits for the worker before it copies the merge
   std::optional<Merge> merge_;
-  int global_updates_ = 0, moved_up_ = 0, max_depth_seen_ = 0, visible_maps_ = 1, merges_ = 0, merging_steps_ = 0;
+  int global_updates_ = 0, moved_up_ = 0, max_depth_seen_ = 0, visible_maps_ = 1, merges_ = 0, merging_steps_ = 0,
+      compositions_ = 0;
   long steps_ = 0;
 };
 

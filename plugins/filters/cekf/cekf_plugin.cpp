@@ -13,9 +13,21 @@ struct CekfNodeOptions {
   int visible_map_max_walls = CekfOptions{}.visible_map_max_points / 2;
   int max_chain_depth = CekfOptions{}.max_chain_depth;
   double merge_work_per_step = CekfOptions{}.merge_work_per_step;
+  bool merge_in_background = CekfOptions{}.merge_in_background;
+  int composed_map_max_walls = CekfOptions{}.composed_map_max_points / 2;
+  double composition_work_max = CekfOptions{}.composition_work_max;
   double global_update_period = 0;  // s; 0: never on a timer
 
-  CekfOptions backend() const { return {2 * visible_map_max_walls, max_chain_depth, merge_work_per_step}; }
+  CekfOptions backend() const {
+    CekfOptions o;
+    o.visible_map_max_points = 2 * visible_map_max_walls;
+    o.max_chain_depth = max_chain_depth;
+    o.merge_work_per_step = merge_work_per_step;
+    o.merge_in_background = merge_in_background;
+    o.composed_map_max_points = 2 * composed_map_max_walls;
+    o.composition_work_max = composition_work_max;
+    return o;
+  }
 };
 
 const core::ParamTable<CekfNodeOptions>& cekf_params() {
@@ -30,6 +42,16 @@ const core::ParamTable<CekfNodeOptions>& cekf_params() {
           .range(1, 1000)
           .add("merge_work_per_step", &C::merge_work_per_step, "multiply-adds",
                "Of that merge, done per prediction (0: all in the step that needs it)")
+          .range(0, 1e15)
+          .add("merge_in_background", &C::merge_in_background, "",
+               "Do that merge on a thread of its own, its result taken at the step the last slice would have been "
+               "done in (the same answer either way)")
+          .add("composed_map_max_walls", &C::composed_map_max_walls, "walls",
+               "Compose adjacent local maps into one while they hold this many walls' points together, so that "
+               "a merge takes in many (0: never)")
+          .range(0, 1e5)
+          .add("composition_work_max", &C::composition_work_max, "multiply-adds",
+               "A composition is done in one step: only while it costs at most this (0: no bound)")
           .range(0, 1e15)
           .add("global_update_period", &C::global_update_period, "s",
                "Also do a global update this often (0: never on a timer)")
@@ -71,6 +93,7 @@ class CekfNode : public filters::SlamNode {
     m.count("visible_maps", b.visible_maps_started());
     m.count("merges", b.merges());
     m.count("merging_steps", b.merging_steps());
+    m.count("compositions", b.compositions());
   }
 
   int64_t period_us_ = 0, last_global_ = -1;

@@ -10,6 +10,8 @@
 // or two rows), so only the lower triangle is summed, with 2m products per
 // element.
 
+#include <vector>
+
 #include <Eigen/Core>
 
 namespace wallslam::filters {
@@ -31,6 +33,11 @@ class InformationSum {
     psi_.rightCols(n - n0).setZero();
     theta_.conservativeResize(n);
     theta_.tail(n - n0).setZero();
+  }
+  // Psi and theta given (Psi symmetric; its lower triangle is kept).
+  void assign(const LongMatrix& psi, const LongVector& theta) {
+    psi_ = psi.triangularView<Eigen::Lower>();
+    theta_ = theta;
   }
   // Psi += a' b and theta += b' nu, where b = S^-1 a (m x n each).
   void add(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::VectorXd& nu) {
@@ -55,6 +62,17 @@ class InformationSum {
     LongMatrix full = psi_.triangularView<Eigen::Lower>();
     full.triangularView<Eigen::StrictlyUpper>() = psi_.transpose().triangularView<Eigen::StrictlyUpper>();
     return full;
+  }
+  // Psi on the states `idx` (both triangles), without forming all of it.
+  LongMatrix psi_block(const std::vector<Eigen::Index>& idx) const {
+    const auto n = static_cast<Eigen::Index>(idx.size());
+    LongMatrix b(n, n);
+    for (Eigen::Index j = 0; j < n; ++j)
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const auto r = idx[static_cast<std::size_t>(i)], c = idx[static_cast<std::size_t>(j)];
+        b(i, j) = r >= c ? psi_(r, c) : psi_(c, r);
+      }
+    return b;
   }
   const LongVector& theta() const { return theta_; }
   bool is_zero() const { return psi_.isZero(0) && theta_.isZero(0); }
