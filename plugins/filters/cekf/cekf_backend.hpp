@@ -15,8 +15,9 @@
 // collapses the chain, level by level, into the full state:
 //     X_B = X_B0 + P_BA0 theta,  P_AB = Phi P_A0B,  P_BB = P_BB0 - P_BA0 Psi P_A0B.
 // Per update the cost is that of A, whatever the size of the map. A chain
-// grown too deep has its oldest two maps folded into one by that same step,
-// spread over the predictions that follow, so no step stops for it.
+// grown too deep has adjacent local maps composed into one, and its oldest
+// two maps folded into one by that same step, spread over the predictions
+// that follow and shared with a thread of its own, so no step stops for it.
 
 #include <algorithm>
 #include <optional>
@@ -192,9 +193,9 @@ class CekfBackend : public filters::FilterBackend {
   // initial states of map k, the only ones they act on.
   Level compose(const Level& father, const Level& son) const;
   void compose_at(std::size_t k);
-  // Composes the two oldest free local maps while their union is small
-  // enough, then starts merging the oldest two maps if the chain is still
-  // too deep.
+  // When the chain is too deep: starts merging the oldest two maps if the
+  // oldest local map cannot take in its son, then composes the oldest pair
+  // of local maps no merge holds that is small and cheap enough.
   void shorten_chain();
   void begin_merge();
   void advance_merge();
