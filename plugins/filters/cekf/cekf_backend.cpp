@@ -312,8 +312,7 @@ CekfBackend::FoldStart CekfBackend::fold_start(const Level& father, const Level&
   return s;
 }
 
-CekfBackend::Level CekfBackend::fold(const Level& father, const Level& son) const {
-  FoldStart s = fold_start(father, son);
+CekfBackend::Level CekfBackend::fold(const Level& father, const Level& son, FoldStart s) const {
   const MatrixXd p_ab = son.phi(Eigen::all, s.a0_rows) * s.p_a0b;
   const MatrixXd p_bb = folded_covariance(father.p(s.b_idx, s.b_idx), s.p_a0b, s.p_a0b, son.info.psi_block(s.a0_rows));
   Level f = std::move(s.folded);
@@ -325,25 +324,20 @@ CekfBackend::Level CekfBackend::fold(const Level& father, const Level& son) cons
 
 CekfBackend::Level CekfBackend::collapse() const {
   Level f = levels_.front();
-  for (std::size_t k = 1; k < levels_.size(); ++k) f = fold(f, levels_[k]);
+  for (std::size_t k = 1; k < levels_.size(); ++k) f = fold(f, levels_[k], fold_start(f, levels_[k]));
   return f;
 }
 
 CekfBackend::Level CekfBackend::compose(const Level& father, const Level& son) const {
   // The father's initial states (those its matrices act on), in the
-  // father and in the composed map, and the son's, in the father and in
-  // the son.
-  const std::vector<int> father_moved = from_father_ids(father), son_moved = from_father_ids(son);
+  // father and in the composed map; the son's, in the father (sigma) and in
+  // the son, and the father's other states (B), as the fold finds them.
+  FoldStart start = fold_start(father, son);
+  const std::vector<Index> sigma = start.a0_in_father, i_s = start.a0_rows, b_idx = start.b_idx;
+  const std::vector<int> father_moved = from_father_ids(father);
   const std::vector<Index> i_f = state_indices(father, father_moved);
-  const std::vector<Index> sigma = state_indices(father, son_moved), i_s = state_indices(son, son_moved);
-  Level c = fold(father, son);
+  Level c = fold(father, son, std::move(start));
   const std::vector<Index> i_c = state_indices(c, father_moved);
-  const std::vector<Index> b_idx = [&] {
-    std::vector<Index> b;
-    for (int id : father.members)
-      if (!son.at.count(id)) b.insert(b.end(), {father.at.at(id), father.at.at(id) + 1});
-    return b;
-  }();
   const MatrixXd phi_sigma = father.phi(sigma, i_f);
   const MatrixXe phi_sigma_e = phi_sigma.cast<long double>();
   const MatrixXe psi_s_phi = son.info.psi_block(i_s) * phi_sigma_e;

@@ -154,7 +154,7 @@ class CekfBackend : public filters::FilterBackend {
   FoldStart fold_start(const Level& father, const Level& son) const;
   // The son folded into its father: the son's states and the father's
   // others, all at the son's end, with their covariance (no matrices).
-  Level fold(const Level& father, const Level& son) const;
+  Level fold(const Level& father, const Level& son, FoldStart start) const;
   // The members moved up from the father, in the level's order.
   std::vector<int> from_father_ids(const Level& level) const;
   // Points of local maps k and k + 1 together.
