@@ -23,9 +23,10 @@ nodes:
     publishes: { motion: DR_MOTION, pose: DR_POSE }
   - name: matcher
     plugin: scan_matcher
-    # Each scan matched on the one before, the dead-reckoned motion its
+    # Each scan matched on the three before it, the dead-reckoned motion its
     # prior (real-log harness, five CARMEN logs x seeds 6-10: runs over 1 m
-    # 9 -> 4, worst 3.0 -> 1.9 m; off: --set matcher.enabled=false).
+    # 9 -> 4 with the scan before alone, seeds 1-20: 11 -> 7 with three;
+    # off: --set matcher.enabled=false).
     subscribes: { scan: SCAN, motion: DR_MOTION }
     publishes: { motion: MOTION }
   - name: walls

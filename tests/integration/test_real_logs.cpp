@@ -180,7 +180,7 @@ TEST(RealLogs, AWallSlamThatOnlyDeadReckonsFailsAndSaysWhy) {
   EXPECT_EQ(count_lines(dir / "coarse/slam.tum"), 237);                          // outputs still written
   const auto m = read_json(dir / "coarse/metrics.json");
   const auto& slam = m["nodes"]["slam"]["counters"];
-  EXPECT_LT(slam["localised_scans"].get<int>(), 12);
+  EXPECT_LT(slam["localised_scans"].get<int>(), 24);  // under one scan in ten of 237 (min_localised_share)
   EXPECT_GT(slam["relocalising_scans"].get<int>(), 118);
   EXPECT_EQ(m["nodes"]["slam"]["faults"]["lost_track"].get<int>(), 1);
 

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <random>
 
@@ -81,6 +82,31 @@ TEST(PointToLineIcp, KeepsTheOdometryAlongACorridor) {
   // ...along it nothing does: the variance there stays the odometry's.
   EXPECT_GT(r.cov(0, 0), 0.5 * q(0, 0));
   EXPECT_LT(r.cov(2, 2), 0.1 * q(2, 2));
+}
+
+TEST(PointToLineIcp, AppendedScansLieWhereTheirPoseSays) {
+  const IcpOptions options;
+  const Eigen::Vector3d a(3, 2, 0.1), a2(3.5, 2.4, 0.4);
+  LineScan window = LineScan::from_points(scan_room(a, 10, 6, false, 0.01, 7), options);
+  const LineScan second = LineScan::from_points(scan_room(a2, 10, 6, false, 0.01, 8), options);
+  const std::size_t first_size = window.points.size();
+  const Eigen::Vector3d at = between(a, a2);
+  window.append(second, at);
+  ASSERT_EQ(window.points.size(), first_size + second.points.size());
+  const Eigen::Matrix2d r = Eigen::Rotation2Dd(at.z()).toRotationMatrix();
+  for (std::size_t i = 0; i < second.points.size(); ++i) {
+    EXPECT_LT((window.points[first_size + i] - (r * second.points[i] + at.head<2>())).norm(), 1e-12);
+    EXPECT_LT((window.normals[first_size + i] - r * second.normals[i]).norm(), 1e-12);
+  }
+  // A third scan matched on both finds its motion from the first.
+  const Eigen::Vector3d b(4.1, 2.6, 0.7), truth = between(a, b);
+  const Eigen::Matrix3d q = Eigen::Vector3d(0.01, 0.01, 0.0025).asDiagonal();
+  const IcpResult m = match_scans(window, scan_room(b, 10, 6, false, 0.01, 9),
+                                  truth + Eigen::Vector3d(0.08, 0.05, -0.04), q, options);
+  ASSERT_TRUE(m.ok);
+  EXPECT_NEAR(m.motion.x(), truth.x(), 0.01);
+  EXPECT_NEAR(m.motion.y(), truth.y(), 0.01);
+  EXPECT_NEAR(m.motion.z(), truth.z(), 0.002);
 }
 
 TEST(PointToLineIcp, SaysSoWhenTheScansDoNotOverlap) {

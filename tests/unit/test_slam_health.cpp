@@ -59,7 +59,7 @@ TEST(SlamHealth, ARunWhoseMeasurementsHardlyEverUpdatedThePoseFails) {
   EXPECT_NE(why.find("variances may be larger"), std::string::npos) << why;  // uncertain in most scans
 
   SlamHealth enough;
-  for (int k = 0; k < 100; ++k) enough.after_scan(scan(k, k < 5, false), 1.0);
+  for (int k = 0; k < 100; ++k) enough.after_scan(scan(k, k < 10, false), 1.0);
   EXPECT_EQ(enough.failure(stats, 1), "");
 
   SlamHealth short_run;

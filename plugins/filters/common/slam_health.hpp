@@ -19,8 +19,10 @@ namespace wallslam::filters {
 
 struct SlamHealthOptions {
   // The run fails when fewer than this share of its scans updated the pose
-  // (0: never); runs shorter than `min_scans` are not judged.
-  double min_localised_share = 0.05;
+  // (0: never); runs shorter than `min_scans` are not judged. One in ten:
+  // the real-log harness's runs localise 16 % of their scans and more, a
+  // logged odometry under the coarse profile's variances 2-5 %.
+  double min_localised_share = 0.10;
   int min_scans = 50;
   // Mean NIS of the wall updates (2 when the covariances fit) outside
   // [nis_low, nis_high] over at least `min_nis_updates` updates is a fault.

@@ -109,6 +109,14 @@ LineScan LineScan::from_points(std::vector<Eigen::Vector2d> points, const IcpOpt
   return s;
 }
 
+void LineScan::append(const LineScan& other, const Eigen::Vector3d& pose) {
+  const Eigen::Matrix2d r = rotation(pose.z());
+  for (std::size_t i = 0; i < other.points.size(); ++i) {
+    points.push_back(r * other.points[i] + pose.head<2>());
+    normals.push_back(r * other.normals[i]);
+  }
+}
+
 IcpResult match_scans(const LineScan& reference, const std::vector<Eigen::Vector2d>& scan, const Eigen::Vector3d& prior,
                       const Eigen::Matrix3d& prior_cov, const IcpOptions& options) {
   IcpResult result;

@@ -37,6 +37,9 @@ struct LineScan {
   std::vector<Eigen::Vector2d> points;
   std::vector<Eigen::Vector2d> normals;
   static LineScan from_points(std::vector<Eigen::Vector2d> points, const IcpOptions& options);
+  // Appends `other`'s points and normals, moved by (x, y, theta) =
+  // `pose` (other's frame in this one's).
+  void append(const LineScan& other, const Eigen::Vector3d& pose);
 };
 
 struct IcpResult {

@@ -14,7 +14,11 @@ const core::ParamTable<ScanMatcherOptions>& matcher_params() {
           .range(0.5, 1000)
           .add("gate_chi2", &O::gate_chi2, "",
                "A match further than this (chi-square, 3 dof; 16.3 = 99.9 %) from the dead-reckoned motion is refused")
-          .range(0, 1e6);
+          .range(0, 1e6)
+          .add("window_scans", &O::window_scans, "",
+               "A scan is matched on this many scans before it, each where the matched motions put it (1: the scan "
+               "before alone)")
+          .range(1, 1000);
   return table;
 }
 

@@ -12,6 +12,7 @@ struct ScanMatcherOptions {
   bool only_odometry_heading = true;  // refine only turns without a gyro
   double max_range = 30;              // m
   double gate_chi2 = 16.3;            // 3 dof, 99.9 %
+  int window_scans = 3;               // a scan is matched on this many scans before it
 };
 
 const core::ParamTable<ScanMatcherOptions>& matcher_params();

@@ -1,6 +1,6 @@
 // scan_matcher: the dead-reckoned motion between two scans refined by
-// matching the scans (point-to-line ICP with the motion as its prior); see
-// README.md.
+// matching the scan on the few before it (point-to-line ICP with the motion
+// as its prior); see README.md.
 
 #include <Eigen/LU>
 #include <deque>
@@ -9,6 +9,7 @@
 #include "point_to_line_icp.hpp"
 #include "scan_matcher_parameters.hpp"
 #include "scan_points.hpp"
+#include "wallslam/geometry/pose2.hpp"
 #include "wallslam/geometry/tilt.hpp"
 #include "wallslam/registry.hpp"
 
@@ -20,8 +21,8 @@ class ScanMatcher : public Node {
  public:
   static PluginSpec spec() {
     PluginSpec s("scan_matcher", PluginKind::Filter,
-                 "Refines the dead-reckoned motion between scans by point-to-line ICP of each scan on the one "
-                 "before, with the motion as its prior");
+                 "Refines the dead-reckoned motion between scans by point-to-line ICP of each scan on the few "
+                 "before it, with the motion as its prior");
     matcher_params().declare(s);
     icp_params().declare(s);
     s.subscribes_port<msgs::laser_scan_t>("scan", "Laser scans");
@@ -68,9 +69,33 @@ class ScanMatcher : public Node {
     const bool first = m.flags & msgs::motion_t::FLAG_FIRST;
     const bool wanted = !options_.only_odometry_heading || (m.flags & msgs::motion_t::FLAG_ODOMETRY_HEADING);
     if (!wanted && !first) ++with_inertial_;
-    if (options_.enabled && wanted && !first && reference_) refine(out, points);
-    reference_ = std::move(points);
+    if (first) window_.clear();
+    if (options_.enabled && wanted && !first && !window_.empty()) refine(out, points);
+    remember(std::move(points), out);
     pub_.publish(out);
+  }
+
+  // The scan joins the window at the pose its motion (as published) puts
+  // it, and the oldest leaves beyond `window_scans`.
+  void remember(std::vector<Eigen::Vector2d> points, const msgs::motion_t& m) {
+    const geometry::Pose2 pose =
+        window_.empty() ? geometry::Pose2{} : window_.back().pose.compose({m.dx, m.dy, m.dtheta});
+    window_.push_back({pose, std::move(points), std::nullopt});
+    while (static_cast<int>(window_.size()) > options_.window_scans) window_.pop_front();
+  }
+
+  // The window's scans with their lines, in the frame of the last of them.
+  // The lines of a scan are found when it is first matched on: a run with a
+  // gyro never needs them.
+  LineScan window_reference() {
+    LineScan reference;
+    const geometry::Pose2& last = window_.back().pose;
+    for (WindowScan& w : window_) {
+      if (!w.lines) w.lines = LineScan::from_points(w.points, icp_);
+      const geometry::Pose2 at = w.pose.relative_to(last);
+      reference.append(*w.lines, Eigen::Vector3d(at.x, at.y, at.theta));
+    }
+    return reference;
   }
 
   void refine(msgs::motion_t& m, const std::vector<Eigen::Vector2d>& points) {
@@ -79,8 +104,7 @@ class ScanMatcher : public Node {
     // A motion without uncertainty cannot be refined (and a singular prior
     // would not invert).
     if (!(q.determinant() > 0)) return;
-    // The previous scan's lines, found only now: a run with a gyro never needs them.
-    const LineScan reference = LineScan::from_points(*reference_, icp_);
+    const LineScan reference = window_reference();
     const IcpResult r = match_scans(reference, points, Eigen::Vector3d(m.dx, m.dy, m.dtheta), q, icp_);
     if (!r.ok) {
       ++too_few_;
@@ -120,7 +144,14 @@ class ScanMatcher : public Node {
   ScanMatcherOptions options_;
   IcpOptions icp_;
   std::deque<msgs::laser_scan_t> scans_;
-  std::optional<std::vector<Eigen::Vector2d>> reference_;  // the previous scan's points
+  // The last scans, each at its pose in the matcher's own frame (the
+  // published motions composed): the next scan is matched on all of them.
+  struct WindowScan {
+    geometry::Pose2 pose;
+    std::vector<Eigen::Vector2d> points;
+    std::optional<LineScan> lines;
+  };
+  std::deque<WindowScan> window_;
   int64_t motions_ = 0, with_inertial_ = 0, matched_ = 0, refused_gate_ = 0, too_few_ = 0, without_scan_ = 0;
   double fraction_sum_ = 0, residual_sum_ = 0;
 };
