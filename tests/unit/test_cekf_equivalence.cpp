@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "cekf_backend.hpp"
 #include "ekf_backend.hpp"
@@ -150,6 +151,26 @@ TEST(CekfEquivalence, SameAnswerAsTheEkfThroughAChainOfLocalMaps) {
   EXPECT_GE(r.max_depth, 3);
   EXPECT_GT(r.moved_up, 20);  // points brought up from down the chain (the ring is driven twice)
   EXPECT_LT(r.max_pose_diff, 1e-9);
+  expect_equal_states(ekf, cekf);
+}
+
+TEST(CekfEquivalence, PointsFromManyLevelsActivatedTogetherGiveTheSameAnswer) {
+  filters::EkfBackend ekf;
+  filters::CekfOptions o;
+  o.visible_map_max_points = 12;
+  o.max_chain_depth = 100;
+  filters::CekfBackend cekf(o);
+  run(ekf, cekf, InitMethod::Full, 400, 1);
+  // Every point in one activation: some lie a level down, some many, and
+  // each passes through levels the others have just come into.
+  const std::vector<int> all = cekf.point_ids();
+  std::set<int> levels;
+  for (int id : all) levels.insert(cekf.point_level(id));
+  ASSERT_GE(levels.size(), 3u);
+  const int moved_before = cekf.moved_up();
+  cekf.activate(all);
+  for (int id : all) EXPECT_TRUE(cekf.is_current(id));
+  EXPECT_GT(cekf.moved_up() - moved_before, static_cast<int>(all.size()) / 2);
   expect_equal_states(ekf, cekf);
 }
 
