@@ -33,12 +33,20 @@ fi
 
 mkdir -p "$OUT/maps"
 SUMMARY="$OUT/summary.csv"
-echo "log,seed,scans,ate_dead_reckoning_m,ate_wall_slam_m,ate_icp_slam_m,time_wall_slam_s,time_icp_slam_s,wall_slam_exit,icp_slam_exit" > "$SUMMARY"
+echo "log,seed,scans,ate_dead_reckoning_m,ate_wall_slam_m,ate_icp_slam_m,time_wall_slam_s,time_icp_slam_s,wall_slam_exit,icp_slam_exit,wall_slam_heading_jumps,wall_slam_heading_step_max_deg" > "$SUMMARY"
 
 # The ATE RMSE of a trajectory against the reference, or "" when none.
 ate() {
   [ -s "$1" ] && [ -s "$2" ] || return 0
   "$CLI" eval --est "$1" --gt "$2" --align se2 2>/dev/null | sed -n 's/.*"ate_rmse_m": \([-0-9.e+]*\).*/\1/p'
+}
+
+# Scan-to-scan turns of a trajectory that differ from the reference's by
+# over 5 degrees, and the largest such difference: "<count> <degrees>".
+heading_jumps() {
+  [ -s "$1" ] && [ -s "$2" ] || { echo ", "; return 0; }
+  "$CLI" eval --est "$1" --gt "$2" --align se2 2>/dev/null |
+    awk -F': ' '/"heading_steps_over_5deg"/ {n=$2} /"heading_step_error_max_deg"/ {m=$2} END {gsub(/[ ,]/, "", n); gsub(/[ ,]/, "", m); print n, m}'
 }
 
 # Runs a pipeline; prints "<seconds> <exit code>".
@@ -68,7 +76,8 @@ for log in $logs; do
     ate_dr=$(ate "$dir/slam/odometry.tum" "$dir/reference.tum")
     ate_slam=$(ate "$dir/slam/slam.tum" "$dir/reference.tum")
     ate_icp=$(ate "$dir/icp/icp_slam.tum" "$dir/reference.tum")
-    echo "$name,$seed,$scans,$ate_dr,$ate_slam,$ate_icp,$t_slam,$t_icp,$rc_slam,$rc_icp" >> "$SUMMARY"
+    read -r jumps jump_max < <(heading_jumps "$dir/slam/slam.tum" "$dir/reference.tum")
+    echo "$name,$seed,$scans,$ate_dr,$ate_slam,$ate_icp,$t_slam,$t_icp,$rc_slam,$rc_icp,$jumps,$jump_max" >> "$SUMMARY"
     echo "real_logs: $name seed $seed: scans $scans, ATE dead reckoning ${ate_dr:--} m, wall SLAM ${ate_slam:--} m, ICP-SLAM ${ate_icp:--} m"
   done
   first=$(echo $SEEDS | cut -d' ' -f1)
@@ -79,13 +88,16 @@ done
 median() { sort -g | awk '{v[NR]=$1} END {if (NR==0) print "-"; else if (NR%2) print v[(NR+1)/2]; else print (v[NR/2]+v[NR/2+1])/2}'; }
 # "k of n": the runs of a log whose wall SLAM exited non-zero (it failed and said why in runs.log).
 failed_runs() { awk -F, -v n="$1" 'NR>1 && $1==n {t++; if ($9!=0) f++} END {printf "%d of %d", f, t}' "$SUMMARY"; }
+# "k of n": the runs of a log whose wall SLAM turned by over 5 degrees more or
+# less than the reference between two scans.
+jump_runs() { awk -F, -v n="$1" 'NR>1 && $1==n && $11!="" {t++; if ($11>0) f++} END {if (t) printf "%d of %d", f, t; else printf "-"}' "$SUMMARY"; }
 column_of() { awk -F, -v n="$1" -v c="$2" 'NR>1 && $1==n && $c!="" {print $c}' "$SUMMARY"; }
 {
-  echo "| log | scans | dead reckoning ATE | wall SLAM ATE | ICP-SLAM ATE | wall SLAM time | ICP-SLAM time | wall SLAM runs failed |"
-  echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
+  echo "| log | scans | dead reckoning ATE | wall SLAM ATE | ICP-SLAM ATE | wall SLAM time | ICP-SLAM time | wall SLAM runs failed | wall SLAM runs with a heading jump over 5° |"
+  echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
   for name in $(awk -F, 'NR>1 {print $1}' "$SUMMARY" | uniq); do
     fmt() { local v; v=$(median); [ "$v" = "-" ] && echo "-" || printf "$1" "$v"; }
-    echo "| $name | $(column_of "$name" 3 | head -n 1) | $(column_of "$name" 4 | fmt '%.2f m') | $(column_of "$name" 5 | fmt '%.2f m') | $(column_of "$name" 6 | fmt '%.2f m') | $(column_of "$name" 7 | fmt '%.1f s') | $(column_of "$name" 8 | fmt '%.1f s') | $(failed_runs "$name") |"
+    echo "| $name | $(column_of "$name" 3 | head -n 1) | $(column_of "$name" 4 | fmt '%.2f m') | $(column_of "$name" 5 | fmt '%.2f m') | $(column_of "$name" 6 | fmt '%.2f m') | $(column_of "$name" 7 | fmt '%.1f s') | $(column_of "$name" 8 | fmt '%.1f s') | $(failed_runs "$name") | $(jump_runs "$name") |"
   done
 } > "$OUT/table.md"
 cat "$OUT/table.md"

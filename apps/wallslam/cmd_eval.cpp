@@ -178,6 +178,9 @@ int run(const EvalArgs& a) {
     j["rpe_segments"] = rpe.segments;
     j["rpe_trans_per_m"] = rpe.trans_per_m;
     j["rpe_rot_deg_per_m"] = rpe.rot_deg_per_m;
+    const auto jumps = eval::heading_step_error(pairs, 5.0 * geometry::kPi / 180.0);
+    j["heading_step_error_max_deg"] = jumps.max_error * 180.0 / geometry::kPi;
+    j["heading_steps_over_5deg"] = jumps.over_threshold;
   }
   if (!a.map.empty()) map_metrics(a, gt, trajectory_motion, j);
   if (!a.relations.empty()) {

@@ -62,3 +62,21 @@ TEST(Relations, RelationsWithoutAnEstimateNearTheirTimesAreCountedByWhy) {
   EXPECT_EQ(loose.used, 1u);
   EXPECT_EQ(loose.no_pose_at_t2, 1u);
 }
+
+TEST(HeadingSteps, AJumpTheReferenceDoesNotHaveIsFoundAndASharedTurnIsNot) {
+  // The same path twice: the estimate turned by the whole path as a block
+  // (the alignment's business, not a jump), then one pose turned by 8°.
+  std::vector<eval::PosePair> pairs;
+  for (const auto& p : arc()) {
+    const geometry::Pose2 gt = eval::to_pose2(p);
+    pairs.push_back({p.t, {gt.x, gt.y, geometry::wrap_angle(gt.theta + 0.3)}, gt});
+  }
+  const auto clean = eval::heading_step_error(pairs, 5.0 * geometry::kPi / 180.0);
+  EXPECT_EQ(clean.steps, pairs.size() - 1);
+  EXPECT_LT(clean.max_error, 1e-12);
+  EXPECT_EQ(clean.over_threshold, 0u);
+  pairs[7].est.theta += 8.0 * geometry::kPi / 180.0;
+  const auto jumped = eval::heading_step_error(pairs, 5.0 * geometry::kPi / 180.0);
+  EXPECT_NEAR(jumped.max_error * 180.0 / geometry::kPi, 8.0, 1e-9);
+  EXPECT_EQ(jumped.over_threshold, 2u);  // into the turned pose and out of it
+}

@@ -101,6 +101,19 @@ RpeStats relative_error(const std::vector<PosePair>& pairs, double segment_m) {
   return s;
 }
 
+HeadingStepStats heading_step_error(const std::vector<PosePair>& pairs, double threshold_rad) {
+  HeadingStepStats s;
+  for (std::size_t i = 1; i < pairs.size(); ++i) {
+    const double turn_est = geometry::angle_diff(pairs[i].est.theta, pairs[i - 1].est.theta);
+    const double turn_gt = geometry::angle_diff(pairs[i].gt.theta, pairs[i - 1].gt.theta);
+    const double e = std::abs(geometry::angle_diff(turn_est, turn_gt));
+    s.max_error = std::max(s.max_error, e);
+    if (e > threshold_rad) ++s.over_threshold;
+    ++s.steps;
+  }
+  return s;
+}
+
 std::vector<Relation> read_relations(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw core::InputError(core::SourceLocation(file.string()), "cannot read relations file");

@@ -49,6 +49,15 @@ struct RpeStats {
 // Over segments of `segment_m` metres of ground-truth travel.
 RpeStats relative_error(const std::vector<PosePair>& pairs, double segment_m = 10.0);
 
+// Scan-to-scan heading: how far the estimate's turn between consecutive
+// poses differs from the ground truth's (a jump the reference does not have).
+struct HeadingStepStats {
+  std::size_t steps = 0;
+  double max_error = 0;           // rad
+  std::size_t over_threshold = 0;  // steps whose error exceeds the threshold
+};
+HeadingStepStats heading_step_error(const std::vector<PosePair>& pairs, double threshold_rad);
+
 // Relations: "t1 t2 x y z roll pitch yaw" lines, the true motion from the
 // pose at t1 to the pose at t2 (in the frame of the first). A line with t2
 // before t1 is the same relation the other way round: it is inverted.
