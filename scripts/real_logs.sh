@@ -41,12 +41,14 @@ ate() {
   "$CLI" eval --est "$1" --gt "$2" --align se2 2>/dev/null | sed -n 's/.*"ate_rmse_m": \([-0-9.e+]*\).*/\1/p'
 }
 
-# Scan-to-scan turns of a trajectory that differ from the reference's by
-# over 5 degrees, and the largest such difference: "<count> <degrees>".
-heading_jumps() {
-  [ -s "$1" ] && [ -s "$2" ] || { echo ", "; return 0; }
+# The wall SLAM's trajectory against the reference, from one evaluation:
+# "<ATE>,<scan-to-scan turns over 5 degrees off the reference's>,<the
+# largest such difference, degrees>", each empty without a reference.
+slam_errors() {
+  [ -s "$1" ] && [ -s "$2" ] || { echo ",,"; return 0; }
   "$CLI" eval --est "$1" --gt "$2" --align se2 2>/dev/null |
-    awk -F': ' '/"heading_steps_over_5deg"/ {n=$2} /"heading_step_error_max_deg"/ {m=$2} END {gsub(/[ ,]/, "", n); gsub(/[ ,]/, "", m); print n, m}'
+    awk -F': ' '/"ate_rmse_m"/ {a=$2} /"heading_steps_over_5deg"/ {n=$2} /"heading_step_error_max_deg"/ {m=$2}
+                END {gsub(/[ ,]/, "", a); gsub(/[ ,]/, "", n); gsub(/[ ,]/, "", m); print a "," n "," m}'
 }
 
 # Runs a pipeline; prints "<seconds> <exit code>".
@@ -74,9 +76,8 @@ for log in $logs; do
     read -r t_slam rc_slam < <(timed_run share/pipelines/slam_rawlog.yaml --var "RAWLOG=$dir/in.rawlog" --out "$dir/slam" "${SLAM_EXTRA[@]}")
     read -r t_icp rc_icp < <(timed_run share/pipelines/icp_rawlog.yaml --var "RAWLOG=$dir/in.rawlog" --out "$dir/icp")
     ate_dr=$(ate "$dir/slam/odometry.tum" "$dir/reference.tum")
-    ate_slam=$(ate "$dir/slam/slam.tum" "$dir/reference.tum")
+    IFS=, read -r ate_slam jumps jump_max < <(slam_errors "$dir/slam/slam.tum" "$dir/reference.tum")
     ate_icp=$(ate "$dir/icp/icp_slam.tum" "$dir/reference.tum")
-    read -r jumps jump_max < <(heading_jumps "$dir/slam/slam.tum" "$dir/reference.tum")
     echo "$name,$seed,$scans,$ate_dr,$ate_slam,$ate_icp,$t_slam,$t_icp,$rc_slam,$rc_icp,$jumps,$jump_max" >> "$SUMMARY"
     echo "real_logs: $name seed $seed: scans $scans, ATE dead reckoning ${ate_dr:--} m, wall SLAM ${ate_slam:--} m, ICP-SLAM ${ate_icp:--} m"
   done

@@ -91,7 +91,7 @@ class ScanMatcher : public Node {
     LineScan reference;
     const geometry::Pose2& last = window_.back().pose;
     for (WindowScan& w : window_) {
-      if (!w.lines) w.lines = LineScan::from_points(w.points, icp_);
+      if (!w.lines) w.lines = LineScan::from_points(std::move(w.points), icp_);
       const geometry::Pose2 at = w.pose.relative_to(last);
       reference.append(*w.lines, Eigen::Vector3d(at.x, at.y, at.theta));
     }
@@ -146,6 +146,7 @@ class ScanMatcher : public Node {
   std::deque<msgs::laser_scan_t> scans_;
   // The last scans, each at its pose in the matcher's own frame (the
   // published motions composed): the next scan is matched on all of them.
+  // Its points move into its lines when they are first needed.
   struct WindowScan {
     geometry::Pose2 pose;
     std::vector<Eigen::Vector2d> points;
