@@ -101,6 +101,14 @@ void require_tcpq_server(const std::string& url, const std::string& origin) {
                                                  "needs none)");
 }
 
+// LCM keeps 30 messages per subscription by default and drops the rest
+// unheard; a node answering one message with hundreds (a repair's pose
+// corrections) would lose most of them across processes. Runs go in lock
+// step, so what waits in a queue is bounded by one step's messages.
+void keep_every_message(lcm_subscription_t* subscription) {
+  if (subscription) lcm_subscription_set_queue_capacity(subscription, 0);
+}
+
 }  // namespace
 
 Bus::Bus(const std::string& url, const std::string& origin) : url_(url), origin_(origin) {
@@ -131,13 +139,13 @@ void Bus::publish(const std::string& channel, const void* data, std::size_t size
 void Bus::subscribe(const std::string& channel, Handler handler) {
   auto sub = std::make_unique<BusSubscriber>(BusSubscriber{std::move(handler), nullptr});
   // LCM takes a regular expression; channel names are plain words here.
-  lcm_subscribe(lcm_, channel.c_str(), lcm_dispatch, sub.get());
+  keep_every_message(lcm_subscribe(lcm_, channel.c_str(), lcm_dispatch, sub.get()));
   subscribers_.push_back(std::move(sub));
 }
 
 void Bus::subscribe_all(AnyHandler handler) {
   auto sub = std::make_unique<BusSubscriber>(BusSubscriber{nullptr, std::move(handler)});
-  lcm_subscribe(lcm_, ".*", lcm_dispatch, sub.get());
+  keep_every_message(lcm_subscribe(lcm_, ".*", lcm_dispatch, sub.get()));
   subscribers_.push_back(std::move(sub));
 }
 

@@ -141,7 +141,8 @@ class SplitCoordinator {
     for (;;) {
       const int64_t seq = ++seq_;
       send(msgs::control_t::KIND_SYNC, seq, {});
-      auto sent = Clock::now();
+      const auto round_start = Clock::now();
+      auto sent = round_start;
       while (!(own_sync_seen_ >= seq && all_acked(seq))) {
         // Sent again while waiting: a SYNC lost on the way is not the end,
         // and the peers hear that the driver is alive while one of them is
@@ -150,7 +151,9 @@ class SplitCoordinator {
           send(msgs::control_t::KIND_SYNC, seq, {});
           sent = Clock::now();
         }
-        if (seconds_since(t0) > timeout_s_)
+        // Timed from this round: rounds that are answered but never settle
+        // are lost messages (below), not a silent peer.
+        if (seconds_since(round_start) > timeout_s_)
           throw std::runtime_error("a peer process stopped answering (no ACK for " + std::to_string(int(timeout_s_)) +
                                    " s)");
         bus_.handle(5);
