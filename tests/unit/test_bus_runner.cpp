@@ -60,6 +60,21 @@ TEST(Bus, TypedRoundTripAndCountCheck) {
   EXPECT_THROW(bus.publish_message("SCAN", m), std::logic_error);
 }
 
+// Across processes a node may answer one message with hundreds (a repair's
+// corrections); every one must reach the subscriber, not LCM's default 30.
+TEST(Bus, ABurstOverTheNetworkTransportArrivesWhole) {
+  const std::string url = "udpm://239.255.76.69:" + std::to_string(30000 + getpid() % 20000) + "?ttl=0";
+  Bus sender(url), receiver(url);
+  int got = 0;
+  receiver.subscribe("BURST", [&](const uint8_t*, std::size_t) { ++got; });
+  constexpr int kBurst = 120;  // four times LCM's default queue, far below a socket buffer
+  for (int i = 0; i < kBurst; ++i) sender.publish("BURST", &i, sizeof i);
+  // Ends when all have come or the transport has gone quiet for a while.
+  while (got < kBurst && receiver.handle(2000)) {
+  }
+  EXPECT_EQ(got, kBurst);
+}
+
 TEST(Bus, BadTransportIsAnInputError) {
   EXPECT_THROW(Bus("carrier-pigeon://"), InputError);
 }
