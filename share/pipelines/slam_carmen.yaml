@@ -31,6 +31,11 @@ nodes:
     publishes: { motion: MOTION }
   - name: walls
     plugin: hough_walls
+    # Logs of unknown sites: a wall tracked over two consistent scans may
+    # enter the map (the default four leaves short corridors and the walls
+    # seen past a corner unmapped on real logs; the filter's repair undoes
+    # the few that turn out wrong).
+    params: { confirm_scans: 2 }
     subscribes: { scan: SCAN, motion: MOTION, prior: PRIOR }
     publishes: { walls: WALL_LINES }
   - name: endpoints

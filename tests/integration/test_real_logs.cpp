@@ -167,12 +167,16 @@ TEST(RealLogs, AWallSlamThatOnlyDeadReckonsFailsAndSaysWhy) {
   // and the run must not pass for SLAM; the default profile maps it.
   if (!fs::exists(carmen_log("orebro"))) GTEST_SKIP() << "no shared datasets folder next to the project";
   TempDir dir("dead_reckoning_only");
-  const auto run = [&](const std::string& profile) {
-    return run_cli({"run", (share_dir() / "pipelines/slam_carmen.yaml").string(), "--var",
-                    "LOG=" + carmen_log("orebro").string(), "--var", "ODOMETRY=" + profile, "--out",
-                    (dir / profile).string()});
+  const auto run = [&](const std::string& profile, std::vector<std::string> extra) {
+    std::vector<std::string> args{"run", (share_dir() / "pipelines/slam_carmen.yaml").string(), "--var",
+                                  "LOG=" + carmen_log("orebro").string(), "--var", "ODOMETRY=" + profile, "--out",
+                                  (dir / profile).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run_cli(args);
   };
-  const auto coarse = run("coarse");
+  // Walls confirmed over the hough_walls default of four scans: with the
+  // pipeline's two, the coarse profile's few walls are enough to localise.
+  const auto coarse = run("coarse", {"--set", "walls.params.confirm_scans=4"});
   EXPECT_EQ(coarse.exit_code, 1);
   EXPECT_NE(coarse.err.find("the trajectory is dead reckoning"), std::string::npos) << coarse.err;
   EXPECT_NE(coarse.err.find("variances may be larger than this log's odometry needs"), std::string::npos);
@@ -184,7 +188,7 @@ TEST(RealLogs, AWallSlamThatOnlyDeadReckonsFailsAndSaysWhy) {
   EXPECT_GT(slam["relocalising_scans"].get<int>(), 118);
   EXPECT_EQ(m["nodes"]["slam"]["faults"]["lost_track"].get<int>(), 1);
 
-  const auto fine = run("fine");
+  const auto fine = run("fine", {});
   ASSERT_EQ(fine.exit_code, 0) << fine.err;
   const auto f = read_json(dir / "fine/metrics.json");
   EXPECT_GT(f["nodes"]["slam"]["counters"]["localised_scans"].get<int>(), 60);
