@@ -285,10 +285,13 @@ def markdown(results, plots):
         lines.append(f"| {name} | {fmt(p.get('sim_duration_s'), 0)} | {fmt(p.get('process_elapsed_s'), 2)} | "
                      f"{fmt(p.get('process_cpu_s'), 2)} | {fmt(p.get('peak_rss_mb'), 0)} | "
                      f"{fmt(p.get('process_real_time_factor'), 0)} | {fmt(p.get('processing_real_time_factor'), 0)} |")
-    for name, plot in plots.get("stages", {}).items():
-        p = results["pipelines"][name]
-        lines += ["", f"### Stages of {name}", "", f"![stages of {name}]({plot})", "",
-                  "| stage | calls | total (s) | median (µs) | p99 (µs) | max (µs) |",
+    # The stage tables stand without matplotlib; only the bar charts need it.
+    for name, p in results["pipelines"].items():
+        if not p.get("stages"):
+            continue
+        plot = plots.get("stages", {}).get(name)
+        lines += ["", f"### Stages of {name}", ""] + ([f"![stages of {name}]({plot})", ""] if plot else [])
+        lines += ["| stage | calls | total (s) | median (µs) | p99 (µs) | max (µs) |",
                   "| --- | --- | --- | --- | --- | --- |"]
         for stage, t in sorted(p["stages"].items(), key=lambda kv: -kv[1].get("total_s", 0)):
             lines.append(f"| {stage} | {t.get('calls', 0)} | {fmt(t.get('total_s'), 3)} | {fmt(t.get('median_us'))} | "
