@@ -18,7 +18,16 @@ const core::ParamTable<ScanMatcherOptions>& matcher_params() {
           .add("window_scans", &O::window_scans, "",
                "A scan is matched on this many scans before it, each where the matched motions put it (1: the scan "
                "before alone)")
-          .range(1, 1000);
+          .range(1, 1000)
+          .add("learn_noise", &O::learn_noise, "",
+               "Scale the dead reckoning's variances, axis by axis, by how far the motions were from the matches "
+               "(motion_noise_scale.hpp); false: the profile's as given")
+          .add("noise_window", &O::noise_window, "matches", "Matches those scales are learned over")
+          .range(10, 1000000)
+          .add("noise_scale_min", &O::noise_scale_min, "", "Smallest variance scale learned (1: the profile is a floor; below 1 a log may also lower it)")
+          .range(1e-3, 1)
+          .add("noise_scale_max", &O::noise_scale_max, "", "Largest variance scale learned")
+          .range(1, 1e4);
   return table;
 }
 

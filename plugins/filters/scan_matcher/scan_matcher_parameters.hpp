@@ -13,6 +13,10 @@ struct ScanMatcherOptions {
   double max_range = 30;              // m
   double gate_chi2 = 16.3;            // 3 dof, 99.9 %
   int window_scans = 3;               // a scan is matched on this many scans before it
+  bool learn_noise = true;            // scale the dead reckoning's variances by what the matches show
+  int noise_window = 50;              // matches they are learned over
+  double noise_scale_min = 1;         // the profile is a floor: learned scales only raise it
+  double noise_scale_max = 25;
 };
 
 const core::ParamTable<ScanMatcherOptions>& matcher_params();

@@ -6,6 +6,7 @@
 #include <deque>
 #include <optional>
 
+#include "motion_noise_scale.hpp"
 #include "point_to_line_icp.hpp"
 #include "scan_matcher_parameters.hpp"
 #include "scan_points.hpp"
@@ -35,6 +36,11 @@ class ScanMatcher : public Node {
     options_ = matcher_params().read(ctx.params());
     icp_ = icp_params().read(ctx.params());
     icp_.min_distance = std::min(icp_.max_distance, icp_.min_distance);
+    MotionNoiseScaleOptions noise;
+    noise.window = options_.noise_window;
+    noise.min_scale = options_.noise_scale_min;
+    noise.max_scale = options_.noise_scale_max;
+    noise_ = MotionNoiseScale(noise);
     ctx.subscribe<msgs::laser_scan_t>("scan", [this](const msgs::laser_scan_t& s) { scans_.push_back(s); });
     ctx.subscribe<msgs::motion_t>("motion", [this](const msgs::motion_t& m) { on_motion(m); });
   }
@@ -50,6 +56,11 @@ class ScanMatcher : public Node {
     if (matched_ > 0) {
       m.set("mean_match_fraction", fraction_sum_ / static_cast<double>(matched_));
       m.set("mean_residual_m", residual_sum_ / static_cast<double>(matched_));
+    }
+    if (options_.learn_noise) {
+      m.set("odometry_variance_scale_forward", noise_.scale(0));
+      m.set("odometry_variance_scale_sideways", noise_.scale(1));
+      m.set("odometry_variance_scale_turn", noise_.scale(2));
     }
   }
 
@@ -99,13 +110,17 @@ class ScanMatcher : public Node {
   }
 
   void refine(msgs::motion_t& m, const std::vector<Eigen::Vector2d>& points) {
-    Eigen::Matrix3d q;
-    for (int i = 0; i < 9; ++i) q(i / 3, i % 3) = m.cov[i];
+    Eigen::Matrix3d dead_reckoning;
+    for (int i = 0; i < 9; ++i) dead_reckoning(i / 3, i % 3) = m.cov[i];
     // A motion without uncertainty cannot be refined (and a singular prior
     // would not invert).
-    if (!(q.determinant() > 0)) return;
+    if (!(dead_reckoning.determinant() > 0)) return;
+    // The motion goes on with the variance learned, matched or not.
+    const Eigen::Matrix3d q = options_.learn_noise ? noise_.scaled(dead_reckoning) : dead_reckoning;
+    for (int i = 0; i < 9; ++i) m.cov[i] = q(i / 3, i % 3);
+    const Eigen::Vector3d prior(m.dx, m.dy, m.dtheta);
     const LineScan reference = window_reference();
-    const IcpResult r = match_scans(reference, points, Eigen::Vector3d(m.dx, m.dy, m.dtheta), q, icp_);
+    const IcpResult r = match_scans(reference, points, prior, q, icp_);
     if (!r.ok) {
       ++too_few_;
       return;
@@ -115,6 +130,7 @@ class ScanMatcher : public Node {
       return;
     }
     ++matched_;
+    if (options_.learn_noise) noise_.add(dead_reckoning, prior, q, r.motion, r.cov);
     fraction_sum_ += r.match_fraction;
     residual_sum_ += r.rms_residual;
     m.dx = r.motion.x();
@@ -143,6 +159,7 @@ class ScanMatcher : public Node {
   Publisher<msgs::motion_t> pub_;
   ScanMatcherOptions options_;
   IcpOptions icp_;
+  MotionNoiseScale noise_;
   std::deque<msgs::laser_scan_t> scans_;
   // The last scans, each at its pose in the matcher's own frame (the
   // published motions composed): the next scan is matched on all of them.
