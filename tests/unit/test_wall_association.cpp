@@ -170,29 +170,52 @@ TEST(WallAssociation, AnOpenEndGrowsOnlyToWhatIsSeenContinuingTheWall) {
 }
 
 TEST(WallAssociation, ScansWhoseProposedWallsAllFailSayTheFilterLostTrack) {
-  // The robot went 1 m back and 1 m right; its odometry says it stayed, and is sure of it.
-  const Eigen::Vector3d moved(-1, -1, 0);
-  auto drive = [&](WallSlam& slam, int scans) {
+  // The robot is `off` from where its odometry says it stayed, and sure of it.
+  auto drive = [&](WallSlam& slam, const Eigen::Vector3d& off, int scans) {
     for (int k = 1; k <= scans; ++k) {
       const int64_t t = 1000000 + 200000 * k;
       slam.predict(stay(t, 1e-4, 1e-5));
-      slam.observe_walls(scan(t, {observe(moved, kAhead0, kAhead1, 0, false), observe(moved, kLeft0, kLeft1, 1, false)}));
+      slam.observe_walls(scan(t, {observe(off, kAhead0, kAhead1, 0, false), observe(off, kLeft0, kLeft1, 1, false)}));
     }
   };
+  // 1.4 m off: after ten such scans the pose is doubted by half a metre and
+  // must be found as a lost one is, by two walls at an angle; the next
+  // scan's walls fit and put it back.
+  const Eigen::Vector3d near(-1, -1, 0);
   WallSlam slam = mapped();
-  drive(slam, 9);
+  drive(slam, near, 9);
   EXPECT_EQ(slam.stats().divergences, 0);
   EXPECT_FALSE(slam.relocalising());
-  drive(slam, 1);
+  drive(slam, near, 1);
   EXPECT_EQ(slam.stats().divergences, 1);
-  // Its pose is now uncertain enough that the map must pin it again.
-  EXPECT_GE(slam.position_sigma(), slam.options().relocalise_sigma);
+  EXPECT_GE(slam.position_sigma(), slam.options().diverged_position_sigma);
+  EXPECT_LT(slam.position_sigma(), slam.options().relocalise_sigma);
   EXPECT_TRUE(slam.relocalising());
+  drive(slam, near, 1);
+  EXPECT_FALSE(slam.relocalising());
+  EXPECT_NEAR(slam.backend().pose().x(), near.x(), 0.05);
+  EXPECT_NEAR(slam.backend().pose().y(), near.y(), 0.05);
+  EXPECT_LT(slam.position_sigma(), 0.1);
+  drive(slam, near, 30);
+  EXPECT_EQ(slam.stats().divergences, 1);
+
+  // Further off than half a metre of doubt reaches: doubted twice as much
+  // each ten scans, up to relocalise_sigma, where the guard holds new walls
+  // back until two walls at an angle pin the pose.
+  const Eigen::Vector3d far(-3, -3, 0);
+  WallSlam lost = mapped();
+  drive(lost, far, 10);
+  EXPECT_EQ(lost.stats().divergences, 1);
+  EXPECT_LT(lost.position_sigma(), lost.options().relocalise_sigma);
+  drive(lost, far, 10);
+  EXPECT_EQ(lost.stats().divergences, 2);
+  EXPECT_GE(lost.position_sigma(), lost.options().relocalise_sigma);
+  EXPECT_TRUE(lost.relocalising());
 
   WallSlamOptions off;
   off.diverged_scans = 0;
   WallSlam unjudged = mapped(off);
-  drive(unjudged, 20);
+  drive(unjudged, near, 20);
   EXPECT_EQ(unjudged.stats().divergences, 0);
   EXPECT_LT(unjudged.position_sigma(), 0.1);
 }

@@ -16,13 +16,17 @@ std::optional<std::string> SlamHealth::after_scan(const ScanOutcome& scan, doubl
   if (was_relocalising_) return std::nullopt;
   was_relocalising_ = true;
   if (episodes_++ > 0) return std::nullopt;
-  char text[400];
+  char why[80];
+  if (scan.position_sigma > relocalise_sigma)
+    std::snprintf(why, sizeof why, " > relocalise_sigma %.2f m", relocalise_sigma);
+  else
+    std::snprintf(why, sizeof why, " since the filter diverged");
+  char text[480];
   std::snprintf(text, sizeof text,
-                "lost track at %.1f s (scan %lld): position sigma %.2f m > relocalise_sigma %.2f m; new walls held "
-                "back and single-direction matches ignored, dead reckoning until two walls at an angle pin the pose "
-                "(for relocalise_patience_s at most)",
-                (scan.utime - first_utime_) * 1e-6, static_cast<long long>(scans_), scan.position_sigma,
-                relocalise_sigma);
+                "lost track at %.1f s (scan %lld): position sigma %.2f m%s; new walls held back and "
+                "single-direction matches ignored, dead reckoning until two walls at an angle pin the pose (for "
+                "relocalise_patience_s at most)",
+                (scan.utime - first_utime_) * 1e-6, static_cast<long long>(scans_), scan.position_sigma, why);
   return std::string(text);
 }
 

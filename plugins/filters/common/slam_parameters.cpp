@@ -59,8 +59,11 @@ const core::ParamTable<WallSlamOptions>& wall_slam_params() {
                "This many scans in a row whose proposed map walls (two at least) all fail: the filter has lost "
                "track, says so, and re-localises (0: never judged)")
           .range(0, 1e6)
-          .add("diverged_heading_sigma_deg", &O::diverged_heading_sigma_deg, "deg",
-               "Heading sigma added then (the position's is relocalise_sigma)")
+          .add("diverged_position_sigma", &O::diverged_position_sigma, "m",
+               "Position sigma added then; doubled each further time with no update between, up to "
+               "relocalise_sigma")
+          .range(0, 1000)
+          .add("diverged_heading_sigma_deg", &O::diverged_heading_sigma_deg, "deg", "Heading sigma added then")
           .range(0, 180)
           .add("prior_range", &O::prior_range, "m", "Map walls within this distance go into the prior")
           .range(0, 1000)

@@ -131,11 +131,11 @@ void WallSlam::check_joint_compatibility(const std::vector<Observation>& obs, st
 }
 
 bool WallSlam::relocalising() const {
-  return position_sigma() > options_.relocalise_sigma && !relocalise_given_up_;
+  return (position_sigma() > options_.relocalise_sigma || recovering_) && !relocalise_given_up_;
 }
 
 void WallSlam::track_relocalisation() {
-  if (position_sigma() <= options_.relocalise_sigma) {
+  if (position_sigma() <= options_.relocalise_sigma && !recovering_) {
     relocalising_since_ = -1;
     relocalise_given_up_ = false;
     return;
@@ -144,14 +144,16 @@ void WallSlam::track_relocalisation() {
   if (relocalising_since_ < 0) relocalising_since_ = utime_;
   if (static_cast<double>(utime_ - relocalising_since_) > options_.relocalise_patience_s * 1e6) {
     relocalise_given_up_ = true;
+    recovering_ = false;
     ++stats_.relocalise_given_up;
   }
 }
 
 void WallSlam::track_consistency(const msgs::wall_observations_t& scan, const std::vector<char>& dropped,
-                                 int64_t updates_before) {
-  // While relocalising the guard is on already, and holds matches back itself.
-  if (options_.diverged_scans <= 0 || relocalising()) {
+                                 const std::vector<WallDecision>& decisions, int64_t updates_before) {
+  // Doubted up to relocalise_sigma, the guard is on in full already and
+  // holds matches back itself; below it, a pose still unfound is doubted more.
+  if (options_.diverged_scans <= 0 || (position_sigma() > options_.relocalise_sigma && !relocalise_given_up_)) {
     inconsistent_scans_ = 0;
     return;
   }
@@ -168,13 +170,47 @@ void WallSlam::track_consistency(const msgs::wall_observations_t& scan, const st
   for (std::size_t a = 0; a < angles.size() && !across; ++a)
     for (std::size_t b = a + 1; b < angles.size() && !across; ++b)
       across = std::abs(angle_diff(angles[a], angles[b])) >= min_angle;
-  if (stats_.wall_updates > updates_before) inconsistent_scans_ = 0;
-  else if (across) ++inconsistent_scans_;
-  if (inconsistent_scans_ != options_.diverged_scans) return;
+  // Walls that fitted and were held back (a corridor's, while relocalising)
+  // say the pose is where it is thought to be, if not yet pinned.
+  const bool held = std::any_of(decisions.begin(), decisions.end(), [](const WallDecision& d) { return d.held; });
+  if (stats_.wall_updates > updates_before) {
+    inconsistent_scans_ = 0;
+    divergence_streak_ = 0;
+  } else if (held) {
+    inconsistent_scans_ = 0;
+  } else if (across) {
+    ++inconsistent_scans_;
+  }
+  if (inconsistent_scans_ < options_.diverged_scans) return;
   ++stats_.divergences;
+  inconsistent_scans_ = 0;
+  // The smallest doubt first: a pose a few decimetres off finds its walls
+  // again and the map goes on; one that is not is doubted more, up to the
+  // relocalisation guard. (At relocalise_sigma at once, a pose 5 cm uncertain
+  // on DP-SLAM's loop was made 3 m uncertain, and stayed so along its
+  // corridor for 30 s.)
+  const double r = std::min(options_.diverged_position_sigma * std::pow(2.0, divergence_streak_++),
+                            options_.relocalise_sigma);
+  const double h = geometry::deg2rad(options_.diverged_heading_sigma_deg);
   // A zero motion with this noise: the pose's covariance grows, alike in both filters.
-  const double r = options_.relocalise_sigma, h = geometry::deg2rad(options_.diverged_heading_sigma_deg);
   backend_->predict(Eigen::Vector3d::Zero(), Eigen::Vector3d(r * r, r * r, h * h).asDiagonal());
+  // However small the doubt, the pose is found again as an uncertain one
+  // is: by two walls at an angle, with new walls held back (at half a metre
+  // of doubt and no more care, a mock town run took the walls of the next
+  // street for its own, judged a right wall seen through, and ended 1 m off).
+  recovering_ = true;
+}
+
+bool WallSlam::pinned_by(const std::vector<Observation>& obs, const std::vector<WallDecision>& decisions) const {
+  const std::vector<std::size_t> used = associated(decisions);
+  const double min_angle = geometry::deg2rad(options_.relocalise_min_angle_deg);
+  for (std::size_t a = 0; a < used.size(); ++a)
+    for (std::size_t b = a + 1; b < used.size(); ++b) {
+      // Lines: angles modulo pi.
+      const double d = std::abs(angle_diff(2 * obs[used[a]].z.y(), 2 * obs[used[b]].z.y())) / 2;
+      if (d >= min_angle) return true;
+    }
+  return false;
 }
 
 void WallSlam::require_support(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions) {
@@ -186,16 +222,10 @@ void WallSlam::require_support(const std::vector<Observation>& obs, std::vector<
       d = {WallDecision::kSkip};
       ++stats_.walls_held_back;
     }
+  if (pinned_by(obs, decisions)) return;
   const std::vector<std::size_t> used = associated(decisions);
-  const double min_angle = geometry::deg2rad(options_.relocalise_min_angle_deg);
-  for (std::size_t a = 0; a < used.size(); ++a)
-    for (std::size_t b = a + 1; b < used.size(); ++b) {
-      // Lines: angles modulo pi.
-      const double d = std::abs(angle_diff(2 * obs[used[a]].z.y(), 2 * obs[used[b]].z.y())) / 2;
-      if (d >= min_angle) return;
-    }
   if (used.empty()) return;
-  for (std::size_t i : used) decisions[i] = {WallDecision::kSkip};
+  for (std::size_t i : used) decisions[i] = {WallDecision::kSkip, true};
   ++stats_.unsupported_scans;
 }
 

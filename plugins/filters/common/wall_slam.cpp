@@ -130,7 +130,8 @@ void WallSlam::observe_walls(const msgs::wall_observations_t& scan) {
       if (options_.right_angle_tolerance_deg > 0 && options_.right_angle_observations) square_observation(obs[i]);
     }
   }
-  track_consistency(scan, dropped, updates_before);
+  if (recovering_ && stats_.wall_updates > updates_before && pinned_by(obs, decisions)) recovering_ = false;
+  track_consistency(scan, dropped, decisions, updates_before);
   outcome_.assign(obs.size(), -1);
   for (std::size_t i = 0; i < obs.size(); ++i) outcome_[i] = decisions[i].map_wall >= 0 ? decisions[i].map_wall : created[i];
   // Only from a pose the map agrees with: one that has lost track sees

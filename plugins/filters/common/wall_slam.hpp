@@ -65,10 +65,13 @@ struct WallSlamOptions {
   // extractor found at least two of the prior's walls, at an angle to each
   // other or on both sides of the laser (normals relocalise_min_angle_deg
   // apart), and not one of them fitted (0: never judged). It says so, and its pose covariance grows by
-  // relocalise_sigma (position) and `diverged_heading_sigma_deg`, so that
-  // the relocalisation guard holds new walls back until the map pins the
-  // pose again, instead of writing walls that cross the buildings.
+  // `diverged_position_sigma` (position) and `diverged_heading_sigma_deg`:
+  // often enough for the map's walls to fit again. Each further time with
+  // no update between, the position's doubles, up to relocalise_sigma,
+  // where the relocalisation guard holds new walls back until the map pins
+  // the pose again, instead of writing walls that cross the buildings.
   int diverged_scans = 10;
+  double diverged_position_sigma = 0.5;
   double diverged_heading_sigma_deg = 5.0;
   double prior_range = 45.0;         // m: walls sent in the prior
   double lost_sigma = 5.0;           // m: position sigma beyond which the pose is "lost"
@@ -136,6 +139,9 @@ struct WallDecision {
   static constexpr int kSkip = -2;
   static constexpr int kNew = -1;
   int map_wall = kSkip;
+  // A match held back while relocalising (kSkip): the wall fitted, and the
+  // pose is not judged lost again for it.
+  bool held = false;
 };
 using DecisionLog = std::vector<std::vector<WallDecision>>;  // per scan
 
@@ -245,12 +251,14 @@ class WallSlam {
   WallDecision associate(const Observation& o, const std::vector<char>& taken);
   void check_joint_compatibility(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions);
   void require_support(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions);
+  // Two of the scan's matches are walls at an angle (relocalise_min_angle_deg): they pin the pose.
+  bool pinned_by(const std::vector<Observation>& obs, const std::vector<WallDecision>& decisions) const;
   // Counts the time spent relocalising; past relocalise_patience_s the guard
   // stands down until the pose is confident again.
   void track_relocalisation();
   // Counts the scans whose proposed map walls all failed; see diverged_scans.
   void track_consistency(const core::msgs::wall_observations_t& scan, const std::vector<char>& dropped,
-                         int64_t updates_before);
+                         const std::vector<WallDecision>& decisions, int64_t updates_before);
   void update_wall(MapWall& w, const Observation& o);
   void update_endpoints(MapWall& w, const Observation& o);
   void extend_ends(MapWall& w, const Observation& o);
@@ -300,6 +308,10 @@ class WallSlam {
   std::vector<int> bad_;  // walls judged bad, in the order judged (removed ones too)
   std::vector<int> outcome_;
   int inconsistent_scans_ = 0;  // in a row
+  int divergence_streak_ = 0;   // divergences since the last update
+  // Since a divergence, until two walls at an angle pin the pose again:
+  // relocalising, whatever the pose's sigma.
+  bool recovering_ = false;
   void trace(char kind, int feature, const Eigen::VectorXd& nu, const Eigen::MatrixXd& s, bool accepted) const;
 };
 
