@@ -195,6 +195,25 @@ TEST(RealLogs, AWallSlamThatOnlyDeadReckonsFailsAndSaysWhy) {
   EXPECT_GT(f["nodes"]["slam"]["counters"]["walls"].get<int>(), 2);
 }
 
+TEST(RealLogs, OnTheSenaLoopTheDefaultProfileLearnsTheTurnNoiseItLacks) {
+  // MRPT's SENA log: the raw odometry of an uncalibrated base, whose turns
+  // are far noisier than the default (fine) profile says. The scan matcher
+  // learns it, and the run keeps track; with the profile as given it lost
+  // track (the `diverged` fault) and mapped the loop's walls twice.
+  if (sena_rawlog().empty()) GTEST_SKIP() << "mrpt-common datasets not installed";
+  TempDir dir("sena_learned_noise");
+  const auto r = run_cli({"run", (share_dir() / "pipelines/slam_rawlog.yaml").string(), "--var",
+                          "RAWLOG=" + sena_rawlog().string(), "--out", (dir / "run").string(), "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto m = read_json(dir / "run/metrics.json");
+  const auto& learned = m["nodes"]["matcher"]["values"];
+  EXPECT_GT(learned["odometry_variance_scale_turn"].get<double>(), 4);
+  EXPECT_LT(learned["odometry_variance_scale_forward"].get<double>(), 2);
+  EXPECT_FALSE(m["nodes"]["slam"]["faults"].contains("diverged")) << m["nodes"]["slam"]["faults"].dump();
+  EXPECT_FALSE(m["nodes"]["slam"]["faults"].contains("lost_track"));
+  EXPECT_GT(m["nodes"]["slam"]["counters"]["localised_scans"].get<int>(), 112);  // of 225 scans
+}
+
 // ATE (se2 alignment) of a trajectory file against a reference.
 double ate(const fs::path& est, const fs::path& gt) {
   const auto r = run_cli({"eval", "--est", est.string(), "--gt", gt.string(), "--align", "se2"});
