@@ -24,7 +24,8 @@ const core::ParamTable<ScanMatcherOptions>& matcher_params() {
                "(motion_noise_scale.hpp); false: the profile's as given")
           .add("noise_window", &O::noise_window, "matches", "Matches those scales are learned over")
           .range(10, 1000000)
-          .add("noise_scale_min", &O::noise_scale_min, "", "Smallest variance scale learned (1: the profile is a floor; below 1 a log may also lower it)")
+          .add("noise_scale_min", &O::noise_scale_min, "",
+               "Smallest variance scale learned (1: the profile is a floor; below 1 a log may also lower it)")
           .range(1e-3, 1)
           .add("noise_scale_max", &O::noise_scale_max, "", "Largest variance scale learned")
           .range(1, 1e4);
