@@ -254,3 +254,33 @@ TEST(WallAssociation, AWallSeenThroughIsJudgedBadAndADoorwayIsNot) {
   EXPECT_TRUE(doorway.bad_walls().empty());
   EXPECT_EQ(doorway.stats().seen_through, 0);
 }
+
+TEST(WallAssociation, AScanWhoseTiltIsUnknownUpdatesTheMapButAddsNoWall) {
+  // The IMU is out: the tilt the motion carries is the last one measured,
+  // and a line may be the ground seen on a slope.
+  auto out_of_tilt = [](int64_t utime) {
+    msgs::motion_t m = stay(utime, 0.01, 0.001);
+    m.flags |= msgs::motion_t::FLAG_IMU_OUTAGE;
+    return m;
+  };
+  const Vec far0(-6, -8), far1(6, -8);  // a new wall 8 m to the right
+  WallSlam slam = mapped();
+  slam.predict(out_of_tilt(1200000));
+  EXPECT_FALSE(slam.may_map());
+  slam.observe_walls(scan(1200000, {observe(kOrigin, kAhead0, kAhead1, 0, false),
+                                    observe(kOrigin, far0, far1, -1, true)}));
+  EXPECT_EQ(slam.stats().wall_updates, 1);
+  EXPECT_EQ(slam.walls().size(), 2u);
+  // Measured again, the same scan adds it.
+  slam.predict(stay(1400000, 0.01, 0.001));
+  EXPECT_TRUE(slam.may_map());
+  slam.observe_walls(scan(1400000, {observe(kOrigin, far0, far1, -1, true)}));
+  EXPECT_EQ(slam.walls().size(), 3u);
+  // Unless told to map without the tilt.
+  WallSlamOptions anyway;
+  anyway.map_without_tilt = true;
+  WallSlam trusting = mapped(anyway);
+  trusting.predict(out_of_tilt(1200000));
+  trusting.observe_walls(scan(1200000, {observe(kOrigin, far0, far1, -1, true)}));
+  EXPECT_EQ(trusting.walls().size(), 3u);
+}

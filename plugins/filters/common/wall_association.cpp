@@ -68,7 +68,8 @@ WallDecision WallSlam::associate(const Observation& o, const std::vector<char>& 
     return {WallDecision::kSkip};
   }
   if (best >= 0) return {best};
-  if (o.msg->is_new_wall && (o.q[1] - o.q[0]).norm() >= options_.min_new_wall_length) return {WallDecision::kNew};
+  if (o.msg->is_new_wall && may_map() && (o.q[1] - o.q[0]).norm() >= options_.min_new_wall_length)
+    return {WallDecision::kNew};
   return {WallDecision::kSkip};
 }
 

@@ -27,6 +27,7 @@ void WallSlam::predict(const msgs::motion_t& m) {
   height_ -= m.dx * std::tan(std::clamp(0.5 * (pitch_ + m.pitch), -1.2, 1.2));
   pitch_ = m.pitch;
   roll_ = m.roll;
+  tilt_known_ = !(m.flags & msgs::motion_t::FLAG_IMU_OUTAGE);
   if (m.flags & msgs::motion_t::FLAG_FIRST) return;
   Eigen::Matrix3d q;
   for (int i = 0; i < 9; ++i) q(i / 3, i % 3) = m.cov[i];

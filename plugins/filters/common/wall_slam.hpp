@@ -87,6 +87,11 @@ struct WallSlamOptions {
   // Walls seen but not (yet) in the map measure the heading against the
   // axes the same way, once per tracked line.
   bool right_angle_observations = true;
+  // A scan whose tilt is unknown (the motion's IMU is out) cannot tell a
+  // wall from the ground seen on a slope: it updates walls already mapped
+  // (the gate checks those), but adds none and measures no heading from
+  // lines not in the map, unless this is true.
+  bool map_without_tilt = false;
   // A map wall that other walls are seen through (rays to an observed wall
   // cross it, well inside its ends, and end beyond it) in this many scans,
   // and in more scans than it was itself seen in since, is not there: a
@@ -218,6 +223,9 @@ class WallSlam {
   // The pose is too uncertain to tell one wall from another (relocalise_sigma),
   // and relocalise_patience_s has not run out.
   bool relocalising() const;
+  // This scan may add walls and measure right angles from unmapped lines:
+  // its tilt is known, or map_without_tilt.
+  bool may_map() const { return tilt_known_ || options_.map_without_tilt; }
 
  private:
   // The filter's pose, its covariance and the tilt into a pose or prior
@@ -297,6 +305,7 @@ class WallSlam {
   std::unordered_set<int> squared_tracks_;  // tracked lines that measured the heading
   WallSlamStats stats_;
   double pitch_ = 0, roll_ = 0;
+  bool tilt_known_ = true;  // the last motion's pitch and roll were measured
   double height_ = 0;  // m: the robot's height, dead-reckoned from the motions and the pitch
   DecisionLog* record_ = nullptr;
   const DecisionLog* replay_ = nullptr;
