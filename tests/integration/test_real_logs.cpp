@@ -174,9 +174,12 @@ TEST(RealLogs, AWallSlamThatOnlyDeadReckonsFailsAndSaysWhy) {
     args.insert(args.end(), extra.begin(), extra.end());
     return run_cli(args);
   };
-  // Walls confirmed over the hough_walls default of four scans: with the
-  // pipeline's two, the coarse profile's few walls are enough to localise.
-  const auto coarse = run("coarse", {"--set", "walls.params.confirm_scans=4"});
+  // Walls confirmed over the hough_walls default of four scans, and the
+  // scan matcher refusing matches of under 0.3 of the points (Orebro's
+  // turns in place): with the pipeline's two scans, or the matcher's 0.2,
+  // the coarse profile localises (116 of 237 scans).
+  const auto coarse =
+      run("coarse", {"--set", "walls.params.confirm_scans=4", "--set", "matcher.params.min_match_fraction=0.3"});
   EXPECT_EQ(coarse.exit_code, 1);
   EXPECT_NE(coarse.err.find("the trajectory is dead reckoning"), std::string::npos) << coarse.err;
   EXPECT_NE(coarse.err.find("variances may be larger than this log's odometry needs"), std::string::npos);

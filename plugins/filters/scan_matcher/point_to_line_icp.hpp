@@ -27,7 +27,7 @@ struct IcpOptions {
   double normal_radius_per_m = 0.05;
   double max_line_residual = 0.03; // m: a reference point's neighbours this straight, or no line there
   int min_matches = 40;            // fewer matched points: no result
-  double min_match_fraction = 0.3; // of the new scan's points
+  double min_match_fraction = 0.2; // of the new scan's points (a turn of 45 deg in place leaves 0.2-0.3 of them paired)
 };
 
 // A scan in the robot frame: its points in beam order, and where each lies
