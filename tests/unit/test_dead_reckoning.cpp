@@ -154,6 +154,28 @@ TEST(OdometryBuffer, InterpolatesDropsOldAndMeasuresGaps) {
   EXPECT_NEAR(b.largest_gap(100000, 600000), 0.5, 1e-12);
 }
 
+TEST(OdometryBuffer, SquaredStepsCountEachReadingOnceAndCutStepsByTheirShare) {
+  // One reading per 0.2 s scan, 1 m and 0.4 rad each.
+  OdometryBuffer sparse;
+  for (int i = 0; i <= 3; ++i) EXPECT_TRUE(sparse.add(200000 * i, {1.0 * i, 0, 0.4 * i}));
+  const auto whole = sparse.squared_steps(200000, 400000);
+  EXPECT_NEAR(whole.distance2, 1.0, 1e-12);
+  EXPECT_NEAR(whole.turn2, 0.16, 1e-12);
+  // Two steps: the sum of their squares, not the square of their sum.
+  EXPECT_NEAR(sparse.squared_steps(0, 400000).distance2, 2.0, 1e-12);
+  // Half of a step inside: a quarter of its square.
+  const auto half = sparse.squared_steps(100000, 200000);
+  EXPECT_NEAR(half.distance2, 0.25, 1e-12);
+  EXPECT_NEAR(half.turn2, 0.04, 1e-12);
+  // The same motion in ten readings per scan: a tenth of the sum.
+  OdometryBuffer dense;
+  for (int i = 0; i <= 30; ++i) EXPECT_TRUE(dense.add(20000 * i, {0.1 * i, 0, 0.04 * i}));
+  EXPECT_NEAR(dense.squared_steps(200000, 400000).distance2, 0.1, 1e-12);
+  EXPECT_NEAR(dense.squared_steps(200000, 400000).turn2, 0.016, 1e-12);
+  // Outside the readings there is nothing.
+  EXPECT_EQ(dense.squared_steps(700000, 900000).distance2, 0.0);
+}
+
 TEST(OdometryBuffer, AScanInsideAGapKnowsTheMotionItsPoseIsInterpolatedFrom) {
   OdometryBuffer b;
   EXPECT_TRUE(b.add(0, {0, 0, 0}));

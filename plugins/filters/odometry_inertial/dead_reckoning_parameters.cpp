@@ -76,6 +76,19 @@ const core::ParamTable<HeadingNoise>& heading_noise_params() {
           .add("distance_per_m", &N::distance_per_m, "m^2/m", "Variance of the odometry distance per metre")
           .range(0, 10)
           .add("lateral_per_m", &N::lateral_per_m, "m^2/m", "Variance of sideways slip per metre")
+          .range(0, 10)
+          .add("distance_per_reading", &N::distance_per_reading, "m^2/m^2",
+               "Variance of each odometry reading's distance per squared metre of its step (errors drawn per "
+               "reading: a log with few readings between scans gets more per scan)")
+          .range(0, 10)
+          .add("lateral_per_reading", &N::lateral_per_reading, "m^2/m^2",
+               "Sideways variance of each reading per squared metre of its step")
+          .range(0, 10)
+          .add("turn_per_reading", &N::turn_per_reading, "rad^2/rad^2",
+               "Heading variance of each reading per squared radian of its turn")
+          .range(0, 10)
+          .add("heading_per_reading", &N::heading_per_reading, "rad^2/m^2",
+               "Heading variance of each reading per squared metre of its step")
           .range(0, 10);
   return table;
 }

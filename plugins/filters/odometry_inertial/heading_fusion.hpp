@@ -28,6 +28,15 @@ struct HeadingNoise {
   double radius_straight = 20.0;   // m
   double distance_per_m = 4.0e-4;  // m^2 / m     (k_s)
   double lateral_per_m = 1.0e-4;   // m^2 / m     (sideways slip)
+  // Odometry whose every reading is off by a share of its own step (one
+  // draw per reading, as `import-carmen --odometry-noise` adds): variance
+  // per squared metre (or radian) of each reading's step. A log with one
+  // reading per scan then carries its whole error per scan; one with ten
+  // readings between scans a tenth of it. 0: off (the simulator's robot).
+  double distance_per_reading = 0;  // m^2 / m^2
+  double lateral_per_reading = 0;   // m^2 / m^2
+  double turn_per_reading = 0;      // rad^2 / rad^2
+  double heading_per_reading = 0;   // rad^2 / m^2 (the turn's error per metre of a reading's step)
 };
 
 double inertial_variance(const HeadingNoise& n, double dt);

@@ -49,6 +49,21 @@ double OdometryBuffer::largest_gap(int64_t t0, int64_t t1) const {
   return gap;
 }
 
+OdometryBuffer::SquaredSteps OdometryBuffer::squared_steps(int64_t t0, int64_t t1) const {
+  SquaredSteps sum;
+  for (std::size_t i = 1; i < readings_.size(); ++i) {
+    const OdometryReading &lo = readings_[i - 1], &hi = readings_[i];
+    const int64_t from = std::max(t0, lo.utime), to = std::min(t1, hi.utime);
+    if (to <= from) continue;
+    const double share = double(to - from) / double(hi.utime - lo.utime);
+    const double distance = share * (hi.path - lo.path);
+    const double turn = share * geometry::angle_diff(hi.pose.theta, lo.pose.theta);
+    sum.distance2 += distance * distance;
+    sum.turn2 += turn * turn;
+  }
+  return sum;
+}
+
 std::optional<OdometryBuffer::GapPosition> OdometryBuffer::inside_gap(int64_t utime, double min_gap_s) const {
   if (readings_.empty() || utime <= readings_.front().utime || utime >= readings_.back().utime) return std::nullopt;
   const auto hi = first_not_before(utime);

@@ -38,6 +38,16 @@ class OdometryBuffer {
     double turn = 0;      // rad
   };
   std::optional<GapPosition> inside_gap(int64_t utime, double min_gap_s) const;
+  // The readings' own steps within [t0, t1]: the sums of their squared
+  // distances and squared turns, a step cut by t0 or t1 counted by the
+  // part inside. Odometry whose error is a share of each reading's step
+  // (one draw per reading) has that share squared times these as its
+  // variance, whatever the time between the readings.
+  struct SquaredSteps {
+    double distance2 = 0;  // m^2
+    double turn2 = 0;      // rad^2
+  };
+  SquaredSteps squared_steps(int64_t t0, int64_t t1) const;
   void prune_before(int64_t utime);
 
  private:

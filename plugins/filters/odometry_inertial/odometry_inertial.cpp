@@ -259,9 +259,12 @@ class OdometryInertial : public Node {
       dtheta_o *= std::cos(roll) / std::cos(pitch);
     }
     const double dt = (t - t0) * 1e-6;
-    double var_distance = noise_.distance_per_m * std::abs(distance);
-    double var_odometry = odometry_heading_variance(noise_, distance, dtheta_o);
-    const double odometry_turn_variance = var_odometry - noise_.odometry_per_m * std::abs(distance);
+    const OdometryBuffer::SquaredSteps steps = odometry_.squared_steps(t0, t);
+    double var_distance = noise_.distance_per_m * std::abs(distance) + noise_.distance_per_reading * steps.distance2;
+    double var_odometry = odometry_heading_variance(noise_, distance, dtheta_o) +
+                          noise_.turn_per_reading * steps.turn2 + noise_.heading_per_reading * steps.distance2;
+    const double odometry_turn_variance =
+        var_odometry - noise_.odometry_per_m * std::abs(distance) - noise_.heading_per_reading * steps.distance2;
     // A gap is missing data: longer than the threshold and than a few of
     // the odometry's usual intervals (logs at a few hertz are not gaps).
     const double min_gap = std::max(odometry_gap_s_, 3.0 * odometry_interval_s_);
@@ -309,7 +312,8 @@ class OdometryInertial : public Node {
                                                " us is newer than the sensor data; extrapolated");
     }
     ArcMotion arc =
-        arc_motion(distance, h.dtheta, var_distance, h.variance, noise_.lateral_per_m * std::abs(distance));
+        arc_motion(distance, h.dtheta, var_distance, h.variance,
+                   noise_.lateral_per_m * std::abs(distance) + noise_.lateral_per_reading * steps.distance2);
     arc.covariance += Eigen::Vector3d(step_var_xy_, step_var_xy_, step_var_theta_).asDiagonal();
     // What the odometry reported beyond an arc (sideways steps of a log
     // whose odometry was re-anchored) is motion too, where asked for.

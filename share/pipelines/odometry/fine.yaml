@@ -18,3 +18,18 @@ lateral_per_m: ${LATERAL_VAR_PER_M|1.0e-4}
 # re-anchored, in corrected CARMEN logs): keep what it says, sideways steps
 # included.
 off_arc_motion: true
+# Odometry whose every reading is off by a share of its own step (as the
+# import's noise is drawn: a log with one reading per scan gets it whole at
+# every scan, one with 15 readings between scans about a fifteenth) can be
+# given as such: the standard noise's own shares are
+#   --var DISTANCE_VAR_PER_READING=2.5e-3 --var LATERAL_VAR_PER_READING=4e-4
+#   --var TURN_VAR_PER_READING=9e-4 --var HEADING_VAR_PER_READING=1e-4
+# Off by default: on the real-log harness (seeds 1-20, with the per-metre
+# distance and sideways variances halved) they took Orebro's median from
+# 0.61 to 0.36 m and the runs over 1 m from 6 to 2, but MRPT's SENA loop
+# (raw odometry, one reading per scan) lost track with them: the learned
+# forward scale rose to 3.3 where the odometry's distance is good.
+distance_per_reading: ${DISTANCE_VAR_PER_READING|0}
+lateral_per_reading: ${LATERAL_VAR_PER_READING|0}
+turn_per_reading: ${TURN_VAR_PER_READING|0}
+heading_per_reading: ${HEADING_VAR_PER_READING|0}
