@@ -14,10 +14,11 @@ namespace {
 // `n` matches of motions whose odometry errs with `true_scale` times the
 // profile's variance `profile` on each axis, each matched by a scan of
 // variance `scan_variance` on the axes in `fixed` (elsewhere the match
-// keeps the prior), combined with the prior as the matcher does. Returns
-// the estimator.
+// keeps the prior), combined with the prior as the matcher does; every
+// `failed_every`-th match (0: none) is a failed one, as sure of itself as
+// the others and 20 of its sigmas off. Returns the estimator.
 MotionNoiseScale learn(double true_scale, int n, const Eigen::Vector3d& profile, const Eigen::Vector3d& scan_variance,
-                       const Eigen::Vector3i& fixed, uint64_t seed) {
+                       const Eigen::Vector3i& fixed, uint64_t seed, int failed_every = 0) {
   MotionNoiseScale scale;
   core::Rng rng(seed);
   const Eigen::Matrix3d dead_reckoning = profile.asDiagonal();
@@ -33,7 +34,8 @@ MotionNoiseScale learn(double true_scale, int n, const Eigen::Vector3d& profile,
         posterior_var[a] = p;
         continue;
       }
-      const double z = truth[a] + std::sqrt(scan_variance[a]) * rng.normal();
+      const bool failed = failed_every > 0 && i % failed_every == 0;
+      const double z = truth[a] + std::sqrt(scan_variance[a]) * (failed ? 20.0 : rng.normal());
       const double gain = p / (p + scan_variance[a]);
       posterior[a] = prior[a] + gain * (z - prior[a]);
       posterior_var[a] = p * scan_variance[a] / (p + scan_variance[a]);
@@ -76,6 +78,20 @@ TEST(MotionNoiseScale, AnAxisTheMatchesDoNotFixLearnsNothing) {
   EXPECT_EQ(s.scale(0), 1.0);
   EXPECT_GT(s.scale(1), 3.0);
   EXPECT_GT(s.scale(2), 3.0);
+}
+
+TEST(MotionNoiseScale, AFewFailedMatchesDoNotRaiseAProfileThatFits) {
+  // One match in eight fails: a mean of the squared innovations would take
+  // the scale to about 1 + 400 / 8 = 50 times the scan's share.
+  int raised = 0;
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    const MotionNoiseScale s = learn(1.0, 300, kProfile, kScan, {1, 1, 1}, seed, 8);
+    for (int axis = 0; axis < 3; ++axis) raised += s.scale(axis) > 1.5;
+  }
+  EXPECT_LE(raised, 2);  // of 30 axes
+  // And they do not hide a profile that is too confident.
+  const MotionNoiseScale t = learn(6.0, 400, kProfile, kScan, {1, 1, 1}, 1, 8);
+  for (int axis = 0; axis < 3; ++axis) EXPECT_GT(t.scale(axis), 3.0) << axis;
 }
 
 TEST(MotionNoiseScale, TheScaledCovarianceKeepsItsCorrelations) {

@@ -44,9 +44,14 @@ class MotionNoiseScale {
 
  private:
   struct Sample {
-    double excess;    // the squared innovation less the match's own variance
-    double variance;  // the dead reckoning's (unscaled) variance
+    double innovation2;  // the dead reckoning's squared innovation
+    double measured;     // the match's own variance (sigma2) on the axis
+    double variance;     // the dead reckoning's (unscaled) variance
   };
+  // The scale s at which the window's innovation2 / (s variance +
+  // measured), without its largest fifth, average what a chi-square of one
+  // degree of freedom would.
+  double robust_estimate(int axis) const;
   void learn(int axis);
 
   MotionNoiseScaleOptions options_;

@@ -12,24 +12,25 @@
 odometry_per_m: ${HEADING_VAR_PER_M|2.0e-5}   # rad^2 per metre driven
 turn_straight: ${TURN_VAR|2.0e-4}             # rad^2 per radian turned
 turn_sharp: ${TURN_VAR_SHARP|2.0e-4}
-distance_per_m: ${DISTANCE_VAR_PER_M|2.0e-4}  # m^2 per metre
-lateral_per_m: ${LATERAL_VAR_PER_M|1.0e-4}
+distance_per_m: ${DISTANCE_VAR_PER_M|1.0e-4}  # m^2 per metre (halved with the per-reading terms below)
+lateral_per_m: ${LATERAL_VAR_PER_M|5.0e-5}
 # A log's odometry is a pose sequence of unknown origin (a scan matcher's,
 # re-anchored, in corrected CARMEN logs): keep what it says, sideways steps
 # included.
 off_arc_motion: true
-# Odometry whose every reading is off by a share of its own step (as the
-# import's noise is drawn: a log with one reading per scan gets it whole at
-# every scan, one with 15 readings between scans about a fifteenth) can be
-# given as such: the standard noise's own shares are
-#   --var DISTANCE_VAR_PER_READING=2.5e-3 --var LATERAL_VAR_PER_READING=4e-4
-#   --var TURN_VAR_PER_READING=9e-4 --var HEADING_VAR_PER_READING=1e-4
-# Off by default: on the real-log harness (seeds 1-20, with the per-metre
-# distance and sideways variances halved) they took Orebro's median from
-# 0.61 to 0.36 m and the runs over 1 m from 6 to 2, but MRPT's SENA loop
-# (raw odometry, one reading per scan) lost track with them: the learned
-# forward scale rose to 3.3 where the odometry's distance is good.
-distance_per_reading: ${DISTANCE_VAR_PER_READING|0}
-lateral_per_reading: ${LATERAL_VAR_PER_READING|0}
-turn_per_reading: ${TURN_VAR_PER_READING|0}
-heading_per_reading: ${HEADING_VAR_PER_READING|0}
+# The import's noise is drawn per odometry reading, a share of each
+# reading's step: a log with one reading per scan (Orebro) gets it whole at
+# every scan, one with 15 readings between scans about a fifteenth. The
+# per-metre variances above cannot say both; these are the standard noise's
+# own shares (sigma 5 % of the distance, 2 % sideways, 3 % of the turn and
+# 0.01 rad per metre of each reading). With them the per-metre distance and
+# sideways variances were halved, which keeps a log with 5-15 readings per
+# scan near the variance it had. Real-log harness (five CARMEN logs), seeds
+# 1-5: runs at half their dead reckoning 24 -> 25 of 25, worst 0.65 ->
+# 0.62 m; seeds 6-20 (75 runs, not chosen on): over 1 m 6 -> 2, mean 0.40
+# -> 0.35 m, median 0.28 -> 0.29 m; Orebro's median over seeds 1-20 0.54 ->
+# 0.36 m (odometry_inertial README).
+distance_per_reading: ${DISTANCE_VAR_PER_READING|2.5e-3}
+lateral_per_reading: ${LATERAL_VAR_PER_READING|4.0e-4}
+turn_per_reading: ${TURN_VAR_PER_READING|9.0e-4}
+heading_per_reading: ${HEADING_VAR_PER_READING|1.0e-4}
