@@ -201,8 +201,9 @@ TEST(RealLogs, AWallSlamThatOnlyDeadReckonsFailsAndSaysWhy) {
 TEST(RealLogs, OnTheSenaLoopTheDefaultProfileLearnsTheTurnNoiseItLacks) {
   // MRPT's SENA log: the raw odometry of an uncalibrated base, whose turns
   // are far noisier than the default (fine) profile says. The scan matcher
-  // learns it, and the run keeps track; with the profile as given it lost
-  // track (the `diverged` fault) and mapped the loop's walls twice.
+  // learns it (a turn variance about 9 times the profile's), and the run
+  // keeps track; with the profile as given and the matcher's earlier gate
+  // (16.3) it lost track (the `diverged` fault).
   if (sena_rawlog().empty()) GTEST_SKIP() << "mrpt-common datasets not installed";
   TempDir dir("sena_learned_noise");
   const auto r = run_cli({"run", (share_dir() / "pipelines/slam_rawlog.yaml").string(), "--var",

@@ -13,7 +13,7 @@ const core::ParamTable<ScanMatcherOptions>& matcher_params() {
           .add("max_range", &O::max_range, "m", "Points further away are not matched (their bearing error grows with range)")
           .range(0.5, 1000)
           .add("gate_chi2", &O::gate_chi2, "",
-               "A match further than this (chi-square, 3 dof; 16.3 = 99.9 %) from the dead-reckoned motion is refused")
+               "A match further than this (chi-square, 3 dof; 25 = 99.998 %) from the dead-reckoned motion is refused")
           .range(0, 1e6)
           .add("window_scans", &O::window_scans, "",
                "A scan is matched on this many scans before it, each where the matched motions put it (1: the scan "

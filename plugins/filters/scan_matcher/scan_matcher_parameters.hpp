@@ -11,7 +11,7 @@ struct ScanMatcherOptions {
   bool enabled = true;
   bool only_odometry_heading = true;  // refine only turns without a gyro
   double max_range = 30;              // m
-  double gate_chi2 = 16.3;            // 3 dof, 99.9 %
+  double gate_chi2 = 25;              // 3 dof, 99.998 % (the matches are checked by their pairs as well)
   int window_scans = 3;               // a scan is matched on this many scans before it
   bool learn_noise = true;            // scale the dead reckoning's variances by what the matches show
   int noise_window = 50;              // matches they are learned over
