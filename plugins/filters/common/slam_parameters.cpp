@@ -81,8 +81,8 @@ const core::ParamTable<WallSlamOptions>& wall_slam_params() {
           .add("right_angle_observations", &O::right_angle_observations, "",
                "Walls seen but not in the map measure the heading against the axis wall too, once per tracked line")
           .add("map_without_tilt", &O::map_without_tilt, "",
-               "Scans whose pitch and roll are unknown (IMU outage) add walls and measure the heading from unmapped "
-               "lines too (false: they only update mapped walls; the ground on a slope looks like a wall)")
+               "Scans whose pitch and roll are unknown (IMU outage) add walls too (false: they only update mapped "
+               "walls; the ground on a slope looks like a wall)")
           .add("bad_wall_scans", &O::bad_wall_scans, "scans",
                "A map wall that other walls are seen through in this many scans, and in more than it was seen "
                "itself since, is judged not there (0: never)")

@@ -89,8 +89,9 @@ struct WallSlamOptions {
   bool right_angle_observations = true;
   // A scan whose tilt is unknown (the motion's IMU is out) cannot tell a
   // wall from the ground seen on a slope: it updates walls already mapped
-  // (the gate checks those), but adds none and measures no heading from
-  // lines not in the map, unless this is true.
+  // (the gate checks those) but adds none, unless this is true. Its lines
+  // still measure the heading by right angles: after a turn in an outage
+  // they are what brings the heading back.
   bool map_without_tilt = false;
   // A map wall that other walls are seen through (rays to an observed wall
   // cross it, well inside its ends, and end beyond it) in this many scans,
@@ -223,8 +224,7 @@ class WallSlam {
   // The pose is too uncertain to tell one wall from another (relocalise_sigma),
   // and relocalise_patience_s has not run out.
   bool relocalising() const;
-  // This scan may add walls and measure right angles from unmapped lines:
-  // its tilt is known, or map_without_tilt.
+  // This scan may add walls: its tilt is known, or map_without_tilt.
   bool may_map() const { return tilt_known_ || options_.map_without_tilt; }
 
  private:
