@@ -169,6 +169,37 @@ TEST(WallAssociation, AnOpenEndGrowsOnlyToWhatIsSeenContinuingTheWall) {
   EXPECT_NEAR(far_end(slam), 6.0, 0.05);
 }
 
+TEST(WallAssociation, TwoPiecesOfAWallAreOneObservationOfIt) {
+  // The wall ahead seen on both sides of a door: y in [-3, -0.5] and [0.5, 3].
+  const auto pieces = [](int64_t t) {
+    return scan(t, {observe(kOrigin, {5, -3}, {5, -0.5}, 0, false), observe(kOrigin, {5, 0.5}, {5, 3}, -1, true)});
+  };
+  WallSlam slam = mapped(no_relocalising());
+  const Eigen::Matrix3d before = slam.backend().pose_cov();
+  slam.predict(stay(1200000, 0.01, 0.001));
+  slam.observe_walls(pieces(1200000));
+  EXPECT_EQ(slam.stats().fused_pieces, 1);
+  EXPECT_EQ(slam.stats().wall_updates, 1);  // one observation per wall
+  EXPECT_EQ(slam.walls().size(), 2u);       // and no second wall on its line
+  EXPECT_LT(slam.backend().pose_cov()(0, 0), before(0, 0) + 1e-4);
+
+  // Without fusing, the second piece starts a wall on the same line, or is lost.
+  WallSlamOptions apart = no_relocalising();
+  apart.fuse_pieces = false;
+  WallSlam split = mapped(apart);
+  split.predict(stay(1200000, 0.01, 0.001));
+  split.observe_walls(pieces(1200000));
+  EXPECT_EQ(split.stats().fused_pieces, 0);
+  EXPECT_EQ(split.walls().size(), 3u);
+
+  // The fused observation carries both pieces' information: the pose's
+  // distance to the wall is better known than from either piece alone.
+  WallSlam one = mapped(no_relocalising());
+  one.predict(stay(1200000, 0.01, 0.001));
+  one.observe_walls(scan(1200000, {observe(kOrigin, {5, -3}, {5, -0.5}, 0, false)}));
+  EXPECT_LT(slam.backend().pose_cov()(0, 0), one.backend().pose_cov()(0, 0));
+}
+
 TEST(WallAssociation, ScansWhoseProposedWallsAllFailSayTheFilterLostTrack) {
   // The robot is `off` from where its odometry says it stayed, and sure of it.
   auto drive = [&](WallSlam& slam, const Eigen::Vector3d& off, int scans) {

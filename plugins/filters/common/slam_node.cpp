@@ -197,6 +197,7 @@ void SlamNode::repair_metrics(core::NodeMetrics& m) const {
   m.count("seen_through", st.seen_through);
   m.count("removed_observations", st.removed_observations);
   m.count("divergences", st.divergences);
+  m.count("fused_pieces", st.fused_pieces);
   m.count("repairs", static_cast<int64_t>(repair_.repairs().size()));
   for (const RepairRecord& r : repair_.repairs()) {
     nlohmann::ordered_json j;

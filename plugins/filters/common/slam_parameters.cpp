@@ -46,6 +46,9 @@ const core::ParamTable<WallSlamOptions>& wall_slam_params() {
                "An observation with two map walls inside the gate (nearest-neighbour search) is not used")
           .add("joint_compatibility", &O::joint_compatibility, "",
                "A scan's associations must be jointly compatible; the worst is dropped until they are")
+          .add("fuse_pieces", &O::fuse_pieces, "",
+               "An observation that fits a wall another observation of the scan matched is merged into it (false: "
+               "it is skipped, or starts a second wall on the line)")
           .add("relocalise_sigma", &O::relocalise_sigma, "m",
                "Above this position sigma a scan's associations count only if two walls at an angle pin the pose")
           .range(0, 1000)

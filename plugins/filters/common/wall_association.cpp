@@ -73,6 +73,51 @@ WallDecision WallSlam::associate(const Observation& o, const std::vector<char>& 
   return {WallDecision::kSkip};
 }
 
+int WallSlam::taken_wall_fitted(const Observation& o, int proposed, const std::vector<char>& taken) {
+  // The wall the extractor proposed first, then any near the observation.
+  auto fits = [&](int id) {
+    if (id < 0 || id >= static_cast<int>(walls_.size()) || !taken[static_cast<std::size_t>(id)]) return false;
+    const auto d = distance(o, walls_[static_cast<std::size_t>(id)]);
+    return d && *d <= options_.gate_chi2;
+  };
+  if (fits(proposed)) return proposed;
+  const Vec2 middle = 0.5 * (o.world[0] + o.world[1]);
+  for (int id : grid_.near(middle, 0.5 * (o.world[1] - o.world[0]).norm() + 10.0))
+    if (id != proposed && fits(id)) return id;
+  return -1;
+}
+
+void WallSlam::fuse_pieces(std::vector<Observation>& obs, const std::vector<WallDecision>& decisions) {
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    const int k = decisions[i].fused_into;
+    if (k < 0 || static_cast<std::size_t>(k) >= obs.size()) continue;
+    Observation& into = obs[static_cast<std::size_t>(k)];
+    const Observation& piece = obs[i];
+    // One line measured twice, independently: the information adds.
+    Eigen::Vector2d z = piece.z;
+    z.y() = into.z.y() + angle_diff(piece.z.y(), into.z.y());
+    const Eigen::Matrix2d a = into.r.inverse(), b = piece.r.inverse();
+    into.r = (a + b).inverse();
+    into.z = into.r * (a * into.z + b * z);
+    into.z.y() = geometry::wrap_angle(into.z.y());
+    // Its extent: the outer ends of the two (a door's frames are not the wall's ends).
+    const Vec2 t(-std::sin(into.z.y()), std::cos(into.z.y()));
+    const double dir = t.dot(into.q[1] - into.q[0]) >= 0 ? 1.0 : -1.0;
+    for (int e = 0; e < 2; ++e) {
+      const double sign = e == 0 ? -dir : dir;  // end 0 lies at the low end along t * dir
+      for (int f = 0; f < 2; ++f)
+        if (sign * t.dot(piece.q[f]) > sign * t.dot(into.q[e])) {
+          into.q[e] = piece.q[f];
+          into.world[e] = piece.world[f];
+          into.end_real[e] = piece.end_real[f];
+          into.end_bearing[e] = piece.end_bearing[f];
+          into.end_var[e] = piece.end_var[f];
+        }
+    }
+    ++stats_.fused_pieces;
+  }
+}
+
 namespace {
 
 // The chi-square value at 99.9 % for `dof` degrees of freedom

@@ -53,7 +53,12 @@ WallSlam::Observation WallSlam::prepare(const msgs::wall_observation_t& w, const
   o.q[0] = Vec2(w.x0, w.y0);
   o.q[1] = Vec2(w.x1, w.y1);
   const Eigen::Vector3d pose = backend_->pose();
-  for (int e = 0; e < 2; ++e) o.world[e] = place_point(pose, o.q[e], g).point;
+  for (int e = 0; e < 2; ++e) {
+    o.world[e] = place_point(pose, o.q[e], g).point;
+    o.end_real[e] = w.end_real[e];
+    o.end_bearing[e] = w.end_bearing[e];
+    o.end_var[e] = w.end_var[e];
+  }
   return o;
 }
 
@@ -91,8 +96,10 @@ void WallSlam::observe_walls(const msgs::wall_observations_t& scan) {
   if (replay_) {
     decisions = index < replay_->size() ? (*replay_)[index] : std::vector<WallDecision>(obs.size());
     decisions.resize(obs.size());
+    fuse_pieces(obs, decisions);
   } else {
     std::vector<char> taken(walls_.size(), 0);
+    std::vector<int> taker(walls_.size(), -1);  // the observation that matched each wall
     for (std::size_t i = 0; i < obs.size(); ++i) {
       const Observation& o = obs[i];
       if (!removed_.empty() && on_removed_line(o)) {
@@ -102,9 +109,22 @@ void WallSlam::observe_walls(const msgs::wall_observations_t& scan) {
         continue;
       }
       decisions.push_back(associate(o, taken));
-      if (decisions.back().map_wall >= 0) taken[static_cast<std::size_t>(decisions.back().map_wall)] = 1;
-      else if (o.msg->map_id >= 0) ++stats_.gate_rejections;
+      WallDecision& d = decisions.back();
+      if (d.map_wall >= 0) {
+        taken[static_cast<std::size_t>(d.map_wall)] = 1;
+        taker[static_cast<std::size_t>(d.map_wall)] = static_cast<int>(i);
+        continue;
+      }
+      if (options_.fuse_pieces) {
+        if (const int wall = taken_wall_fitted(o, o.msg->map_id, taken); wall >= 0) {
+          d = {WallDecision::kSkip};
+          d.fused_into = taker[static_cast<std::size_t>(wall)];
+          continue;
+        }
+      }
+      if (o.msg->map_id >= 0) ++stats_.gate_rejections;
     }
+    fuse_pieces(obs, decisions);
     if (options_.joint_compatibility) check_joint_compatibility(obs, decisions);
     require_support(obs, decisions);
   }
@@ -173,8 +193,8 @@ void WallSlam::update_wall(MapWall& w, const Observation& o) {
 void WallSlam::update_endpoints(MapWall& w, const Observation& o) {
   bool used[2] = {false, false};
   for (int e = 0; e < 2; ++e) {
-    if (!o.msg->end_real[e]) continue;
-    const double seen = o.msg->end_bearing[e];
+    if (!o.end_real[e]) continue;
+    const double seen = o.end_bearing[e];
     const Eigen::Vector3d pose = backend_->pose();
     // The map end this is: the one whose bearing is closer.
     const BearingPrediction ends[2] = {predict_bearing(pose, backend_->point(w.p[0]), o.geometry),
@@ -186,7 +206,7 @@ void WallSlam::update_endpoints(MapWall& w, const Observation& o) {
     Eigen::VectorXd nu(1);
     nu(0) = angle_diff(seen, pred.bearing);
     Eigen::MatrixXd r(1, 1);
-    r(0, 0) = o.msg->end_var[e] + alpha_floor_ * alpha_floor_;
+    r(0, 0) = o.end_var[e] + alpha_floor_ * alpha_floor_;
     const Eigen::MatrixXd s = backend_->innovation_cov({w.p[k]}, pred.jacobian, r);
     if (nu(0) * nu(0) / s(0, 0) > options_.bearing_gate_chi2) {
       trace('e', w.id, nu, s, false);

@@ -52,6 +52,10 @@ struct WallSlamOptions {
   // against its joint covariance, chi-square 99.9 %); the worst one is
   // dropped until they are.
   bool joint_compatibility = true;
+  // An observation that fits a wall another observation of the scan has
+  // matched (the two sides of a door, a wall behind a parked car) is merged
+  // into that one: one observation per wall, and both pieces' information.
+  bool fuse_pieces = true;
   // A pose this uncertain (position sigma, m) fits almost any single wall:
   // its associations count only when they hold two walls at least
   // `relocalise_min_angle_deg` apart, which pin the pose together.
@@ -148,6 +152,9 @@ struct WallDecision {
   // A match held back while relocalising (kSkip): the wall fitted, and the
   // pose is not judged lost again for it.
   bool held = false;
+  // A second piece of a wall another observation of this scan matched (the
+  // two sides of a door): merged into that observation (its index).
+  int fused_into = -1;
 };
 using DecisionLog = std::vector<std::vector<WallDecision>>;  // per scan
 
@@ -174,6 +181,7 @@ struct WallSlamStats {
   int64_t right_angle_updates = 0, right_angle_rejections = 0, right_angle_headings = 0;
   int64_t seen_through = 0, bad_walls = 0, removed_observations = 0;
   int64_t divergences = 0;
+  int64_t fused_pieces = 0;  // observations merged into another of their scan (same wall)
 };
 
 class WallSlam {
@@ -251,12 +259,20 @@ class WallSlam {
     Eigen::Matrix2d r;  // their covariance
     Vec2 q[2];          // ends of the observed extent, scan plane
     Vec2 world[2];      // where those ends are, from the current pose
+    // The ends' detections (wall_endpoints): whether each is a real end,
+    // its bearing and that bearing's variance.
+    bool end_real[2] = {false, false};
+    double end_bearing[2] = {0, 0}, end_var[2] = {0, 0};
   };
   Observation prepare(const core::msgs::wall_observation_t& w, const SensorGeometry& geometry) const;
   // Mahalanobis distance of an observation from a map wall (nullopt: no overlap).
   std::optional<double> distance(const Observation& o, const MapWall& w);
   bool plausible(const Eigen::Vector2d& innovation) const;
   WallDecision associate(const Observation& o, const std::vector<char>& taken);
+  // A wall matched earlier in this scan that the observation fits as well (-1: none).
+  int taken_wall_fitted(const Observation& o, int proposed, const std::vector<char>& taken);
+  // The pieces merged (WallDecision::fused_into) into the observations they join.
+  void fuse_pieces(std::vector<Observation>& obs, const std::vector<WallDecision>& decisions);
   void check_joint_compatibility(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions);
   void require_support(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions);
   // Two of the scan's matches are walls at an angle (relocalise_min_angle_deg): they pin the pose.
