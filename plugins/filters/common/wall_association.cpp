@@ -49,11 +49,9 @@ WallDecision WallSlam::associate(const Observation& o, const std::vector<char>& 
     if (d && *d <= options_.gate_chi2) return {proposed};
   }
   // Nearest neighbour among the other walls around the observation.
-  const Vec2 middle = 0.5 * (o.world[0] + o.world[1]);
-  const double radius = 0.5 * (o.world[1] - o.world[0]).norm() + 10.0;
   int best = -1, inside = 0;
   double best_d = options_.gate_chi2;
-  for (int id : grid_.near(middle, radius)) {
+  for (int id : walls_near(o)) {
     if (id == proposed || taken[static_cast<std::size_t>(id)]) continue;
     const auto d = distance(o, walls_[static_cast<std::size_t>(id)]);
     if (!d || *d > options_.gate_chi2) continue;
@@ -81,10 +79,15 @@ int WallSlam::taken_wall_fitted(const Observation& o, int proposed, const std::v
     return d && *d <= options_.gate_chi2;
   };
   if (fits(proposed)) return proposed;
-  const Vec2 middle = 0.5 * (o.world[0] + o.world[1]);
-  for (int id : grid_.near(middle, 0.5 * (o.world[1] - o.world[0]).norm() + 10.0))
+  for (int id : walls_near(o))
     if (id != proposed && fits(id)) return id;
   return -1;
+}
+
+std::vector<int> WallSlam::walls_near(const Observation& o) const {
+  // The observed extent and 10 m around it: a wall the pose's error may
+  // have moved that far still fits the gate.
+  return grid_.near(0.5 * (o.world[0] + o.world[1]), 0.5 * (o.world[1] - o.world[0]).norm() + 10.0);
 }
 
 void WallSlam::fuse_pieces(std::vector<Observation>& obs, const std::vector<WallDecision>& decisions) {

@@ -269,6 +269,8 @@ class WallSlam {
   std::optional<double> distance(const Observation& o, const MapWall& w);
   bool plausible(const Eigen::Vector2d& innovation) const;
   WallDecision associate(const Observation& o, const std::vector<char>& taken);
+  // Map walls whose cells meet the observation's surroundings.
+  std::vector<int> walls_near(const Observation& o) const;
   // A wall matched earlier in this scan that the observation fits as well (-1: none).
   int taken_wall_fitted(const Observation& o, int proposed, const std::vector<char>& taken);
   // The pieces merged (WallDecision::fused_into) into the observations they join.
