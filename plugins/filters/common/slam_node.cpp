@@ -168,6 +168,13 @@ std::size_t SlamNode::live_walls() const {
   return static_cast<std::size_t>(std::count_if(walls.begin(), walls.end(), [](const MapWall& w) { return !w.removed; }));
 }
 
+std::vector<WallSegment2> SlamNode::live_segments() const {
+  std::vector<WallSegment2> segments;
+  for (const MapWall& w : slam_->walls())
+    if (!w.removed) segments.emplace_back(slam_->backend().point(w.p[0]), slam_->backend().point(w.p[1]));
+  return segments;
+}
+
 void SlamNode::report_repairs() {
   const auto& repairs = repair_.repairs();
   for (; repairs_reported_ < repairs.size(); ++repairs_reported_) {
@@ -234,6 +241,7 @@ void SlamNode::finish() {
   const FilterBackend& b = slam_->backend();
   m.count("scans", scans_);
   m.count("walls", static_cast<int64_t>(live_walls()));
+  m.count("doubled_walls", count_doubled_walls(live_segments()));
   m.count("points", static_cast<int64_t>(b.point_ids().size()));
   m.count("state_size", static_cast<int64_t>(b.state_size()));
   m.count("chain_depth", b.chain_depth());

@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 
+#include "doubled_walls.hpp"
 #include "feature_repair.hpp"
 #include "ground_truth_anchor.hpp"
 #include "heading_bias_observer.hpp"
@@ -55,6 +56,7 @@ class SlamNode : public core::Node {
   void write_trace(const UpdateRecord& r);
   void report_repairs();
   std::size_t live_walls() const;
+  std::vector<WallSegment2> live_segments() const;  // the live walls' ends, for the map checks
   void repair_metrics(core::NodeMetrics& m) const;
 
   core::NodeContext& ctx_;
