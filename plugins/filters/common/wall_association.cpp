@@ -41,9 +41,9 @@ bool WallSlam::plausible(const Eigen::Vector2d& nu) const {
   return std::abs(nu.x()) <= options_.max_innovation_m && std::abs(nu.y()) <= max_innovation_angle_;
 }
 
-WallDecision WallSlam::associate(const Observation& o, const std::vector<char>& taken) {
+WallDecision WallSlam::associate(const Observation& o, const std::vector<int>& matched_by) {
   const int proposed = o.msg->map_id;
-  if (proposed >= 0 && proposed < static_cast<int>(walls_.size()) && !taken[static_cast<std::size_t>(proposed)] &&
+  if (proposed >= 0 && proposed < static_cast<int>(walls_.size()) && matched_by[static_cast<std::size_t>(proposed)] < 0 &&
       !walls_[static_cast<std::size_t>(proposed)].removed) {
     const auto d = distance(o, walls_[static_cast<std::size_t>(proposed)]);
     if (d && *d <= options_.gate_chi2) return {proposed};
@@ -52,7 +52,7 @@ WallDecision WallSlam::associate(const Observation& o, const std::vector<char>& 
   int best = -1, inside = 0;
   double best_d = options_.gate_chi2;
   for (int id : walls_near(o)) {
-    if (id == proposed || taken[static_cast<std::size_t>(id)]) continue;
+    if (id == proposed || matched_by[static_cast<std::size_t>(id)] >= 0) continue;
     const auto d = distance(o, walls_[static_cast<std::size_t>(id)]);
     if (!d || *d > options_.gate_chi2) continue;
     ++inside;
@@ -71,10 +71,10 @@ WallDecision WallSlam::associate(const Observation& o, const std::vector<char>& 
   return {WallDecision::kSkip};
 }
 
-int WallSlam::taken_wall_fitted(const Observation& o, int proposed, const std::vector<char>& taken) {
+int WallSlam::taken_wall_fitted(const Observation& o, int proposed, const std::vector<int>& matched_by) {
   // The wall the extractor proposed first, then any near the observation.
   auto fits = [&](int id) {
-    if (id < 0 || id >= static_cast<int>(walls_.size()) || !taken[static_cast<std::size_t>(id)]) return false;
+    if (id < 0 || id >= static_cast<int>(walls_.size()) || matched_by[static_cast<std::size_t>(id)] < 0) return false;
     const auto d = distance(o, walls_[static_cast<std::size_t>(id)]);
     return d && *d <= options_.gate_chi2;
   };

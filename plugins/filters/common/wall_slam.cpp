@@ -98,8 +98,7 @@ void WallSlam::observe_walls(const msgs::wall_observations_t& scan) {
     decisions.resize(obs.size());
     fuse_pieces(obs, decisions);
   } else {
-    std::vector<char> taken(walls_.size(), 0);
-    std::vector<int> taker(walls_.size(), -1);  // the observation that matched each wall
+    std::vector<int> matched_by(walls_.size(), -1);  // the observation of this scan that matched each wall
     for (std::size_t i = 0; i < obs.size(); ++i) {
       const Observation& o = obs[i];
       if (!removed_.empty() && on_removed_line(o)) {
@@ -108,17 +107,16 @@ void WallSlam::observe_walls(const msgs::wall_observations_t& scan) {
         decisions.push_back({WallDecision::kSkip});
         continue;
       }
-      decisions.push_back(associate(o, taken));
+      decisions.push_back(associate(o, matched_by));
       WallDecision& d = decisions.back();
       if (d.map_wall >= 0) {
-        taken[static_cast<std::size_t>(d.map_wall)] = 1;
-        taker[static_cast<std::size_t>(d.map_wall)] = static_cast<int>(i);
+        matched_by[static_cast<std::size_t>(d.map_wall)] = static_cast<int>(i);
         continue;
       }
       if (options_.fuse_pieces) {
-        if (const int wall = taken_wall_fitted(o, o.msg->map_id, taken); wall >= 0) {
+        if (const int wall = taken_wall_fitted(o, o.msg->map_id, matched_by); wall >= 0) {
           d = {WallDecision::kSkip};
-          d.fused_into = taker[static_cast<std::size_t>(wall)];
+          d.fused_into = matched_by[static_cast<std::size_t>(wall)];
           continue;
         }
       }

@@ -268,11 +268,12 @@ class WallSlam {
   // Mahalanobis distance of an observation from a map wall (nullopt: no overlap).
   std::optional<double> distance(const Observation& o, const MapWall& w);
   bool plausible(const Eigen::Vector2d& innovation) const;
-  WallDecision associate(const Observation& o, const std::vector<char>& taken);
+  // matched_by: per map wall, the observation of this scan that matched it (-1: none).
+  WallDecision associate(const Observation& o, const std::vector<int>& matched_by);
   // Map walls whose cells meet the observation's surroundings.
   std::vector<int> walls_near(const Observation& o) const;
   // A wall matched earlier in this scan that the observation fits as well (-1: none).
-  int taken_wall_fitted(const Observation& o, int proposed, const std::vector<char>& taken);
+  int taken_wall_fitted(const Observation& o, int proposed, const std::vector<int>& matched_by);
   // The pieces merged (WallDecision::fused_into) into the observations they join.
   void fuse_pieces(std::vector<Observation>& obs, const std::vector<WallDecision>& decisions);
   void check_joint_compatibility(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions);
