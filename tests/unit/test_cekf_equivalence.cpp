@@ -229,6 +229,7 @@ TEST(CekfEquivalence, LocalMapsComposedBeforeTheyAreMergedGiveTheSameAnswer) {
     o.max_chain_depth = 3;
     o.merge_work_per_step = work;
     o.composed_map_max_points = 30;  // about three local maps in one
+    o.composition_cost_weight = 0;   // even where merges into the small oldest map cost less
     filters::CekfBackend cekf(o);
     const DriveResult r = run(ekf, cekf, InitMethod::Full, 600, 7);
     EXPECT_GT(cekf.compositions(), 5) << "work " << work;
@@ -258,6 +259,7 @@ TEST(CekfEquivalence, AMergeOnItsOwnThreadGivesTheSameBitsAtTheSameStep) {
   o.max_chain_depth = 3;
   o.merge_work_per_step = 1;  // a column per step: the merge is under way at every check
   o.composed_map_max_points = 30;
+  o.composition_cost_weight = 0;
   o.merge_in_background = false;
   filters::EkfBackend ekf_a, ekf_b;
   filters::CekfBackend sliced(o);

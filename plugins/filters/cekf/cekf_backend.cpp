@@ -142,33 +142,50 @@ void CekfBackend::append(Level& level, const std::vector<int>& ids, const Vector
   }
 }
 
-void CekfBackend::bring_into(std::size_t k, int id) {
+void CekfBackend::bring_into(std::size_t k, const std::vector<int>& ids) {
   const Level& father = levels_[k - 1];
   Level& level = levels_[k];
   // Only the level's initial states (the pose, the points it took from its
-  // father) correlate with the point at the level's start; its matrices are
-  // read on them alone.
+  // father) correlate with the points at the level's start; its matrices
+  // are read on them alone.
   const std::vector<Index> init = state_indices(level, from_father_ids(level));
-  const MatrixXd r0 = initial_rows(father, id, level)(Eigen::all, init);  // P_{i,A0}
+  const auto q = 2 * static_cast<Index>(ids.size());
+  const Index n = level.size();
+  MatrixXd r0(q, static_cast<Index>(init.size()));  // P_{i,A0}, two rows a point
+  std::vector<Index> in_father;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    r0.middleRows<2>(2 * static_cast<Index>(i)) = initial_rows(father, ids[i], level)(Eigen::all, init);
+    const Index fi = father.at.at(ids[i]);
+    in_father.push_back(fi);
+    in_father.push_back(fi + 1);
+  }
   const MatrixXe r0e = r0.cast<long double>();
-  const Index fi = father.at.at(id), n = level.size();
-  const filters::Vec2 x = father.x.segment<2>(fi) + (r0e * level.info.theta()(init)).cast<double>();
-  const MatrixXd p_col = level.phi(Eigen::all, init) * r0.transpose();
+  const VectorXd x = father.x(in_father) + (r0e * level.info.theta()(init)).cast<double>();
+  const MatrixXd p_cols = level.phi(Eigen::all, init) * r0.transpose();
   const MatrixXe r0_psi = r0e * level.info.psi_block(init);
-  const Eigen::Matrix2d p_ii =
-      (father.p.block<2, 2>(fi, fi).cast<long double>() - r0_psi * r0e.transpose()).cast<double>();
-  MatrixXd phi_row = MatrixXd::Zero(2, n + 2);
-  phi_row(Eigen::all, init) = -r0_psi.cast<double>();
-  phi_row.rightCols<2>().setIdentity();
-  append(level, {id}, x, p_col, p_ii, phi_row, true);
+  const MatrixXd p_block =
+      (father.p(in_father, in_father).cast<long double>() - r0_psi * r0e.transpose()).cast<double>();
+  MatrixXd phi_rows = MatrixXd::Zero(q, n + q);
+  phi_rows(Eigen::all, init) = -r0_psi.cast<double>();
+  phi_rows.rightCols(q).setIdentity();
+  append(level, ids, x, p_cols, p_block, phi_rows, true);
 }
 
-void CekfBackend::move_up(int id) {
-  // One level at a time, each son applying its own matrices.
-  const std::size_t top = top_.at(id), last = levels_.size() - 1;
-  for (std::size_t k = top + 1; k <= last; ++k) bring_into(k, id);
-  top_[id] = last;
-  ++moved_up_;
+void CekfBackend::move_up(const std::vector<int>& ids) {
+  // One level at a time, each son applying its own matrices. A level takes
+  // in all the points it lacks at once: it grows (its matrices copied) once,
+  // not once a point.
+  const std::size_t last = levels_.size() - 1;
+  std::size_t lowest = last;
+  for (int id : ids) lowest = std::min(lowest, top_.at(id));
+  for (std::size_t k = lowest + 1; k <= last; ++k) {
+    std::vector<int> lacking;
+    for (int id : ids)
+      if (top_.at(id) < k) lacking.push_back(id);
+    bring_into(k, lacking);
+  }
+  for (int id : ids) top_[id] = last;
+  moved_up_ += static_cast<int>(ids.size());
 }
 
 void CekfBackend::activate(const std::vector<int>& ids) {
@@ -179,8 +196,10 @@ void CekfBackend::activate(const std::vector<int>& ids) {
   }
   if (all_current) return;
   maybe_freeze();
+  std::vector<int> below;  // once each: corners share a point
   for (int id : ids)
-    if (!is_current(id)) move_up(id);
+    if (!is_current(id) && std::find(below.begin(), below.end(), id) == below.end()) below.push_back(id);
+  move_up(below);
 }
 
 MatrixXd CekfBackend::innovation_cov(const std::vector<int>& ids, const MatrixXd& h, const MatrixXd& r) const {
@@ -382,6 +401,14 @@ double CekfBackend::composition_work(std::size_t k) const {
   return b * b * r_s + double(son.size()) * r_s * b + b * r_s * r_f + r_f * r_f * r_s;
 }
 
+double CekfBackend::merge_work(std::size_t k) const {
+  const Level& son = levels_[k];
+  const double r = 3.0 + 2.0 * static_cast<double>(son.from_father.size());
+  const double b = std::max(0.0, static_cast<double>(levels_[0].size()) - r);
+  // Its P_AB, Psi P_A0B and P_BB on and below the diagonal (begin_merge).
+  return b * (static_cast<double>(son.size()) * r + r * r + b * r / 2);
+}
+
 void CekfBackend::compose_at(std::size_t k) {
   levels_[k] = compose(levels_[k], levels_[k + 1]);
   levels_.erase(levels_.begin() + static_cast<std::ptrdiff_t>(k) + 1);
@@ -396,10 +423,12 @@ void CekfBackend::shorten_chain() {
   const std::size_t last_frozen = levels_.size() - 2;
   // Small enough together, and cheap enough to compose in one step (a
   // map that took in many points of the oldest has large matrices to
-  // compose: it goes into the oldest as it is).
+  // compose: it goes into the oldest as it is); and, weighed, cheaper than
+  // the merge it saves (see CekfOptions).
   const double work_max = options_.composition_work_max > 0 ? options_.composition_work_max : HUGE_VAL;
   const auto fits = [&](std::size_t k) {
-    return cap > 0 && k + 1 <= last_frozen && union_points(k) <= cap && composition_work(k) <= work_max;
+    return cap > 0 && k + 1 <= last_frozen && union_points(k) <= cap && composition_work(k) <= work_max &&
+           options_.composition_cost_weight * composition_work(k) <= merge_work(k + 1);
   };
   // The oldest local map is full: into the oldest map with it.
   if (!merge_ && !fits(1)) begin_merge();

@@ -49,6 +49,13 @@ struct CekfOptions {
   // ... and while composing them costs at most this many multiply-adds,
   // done in one step (0: no bound).
   double composition_work_max = 3e7;
+  // ... and while this many times its multiply-adds are at most those of
+  // the merge into the oldest map it saves (0: whenever it fits). A
+  // composition's products are in long double, a merge's mostly in double,
+  // about 4 times faster. While the oldest map is small, its merges cost
+  // less than compositions (mock town drive, SLAM stage 4.2 -> 3.0 s with
+  // none); in the 1 km city, where it is large, they still pay.
+  double composition_cost_weight = 4;
 };
 
 class CekfBackend : public filters::FilterBackend {
@@ -126,8 +133,10 @@ class CekfBackend : public filters::FilterBackend {
   const Level& visible() const { return levels_.back(); }
   // P_{i, A0}: point i (in `father`) against `level`'s states at its start.
   Eigen::MatrixXd initial_rows(const Level& father, int id, const Level& level) const;
-  void move_up(int id);
-  void bring_into(std::size_t k, int id);
+  // Points from down the chain into the visible map.
+  void move_up(const std::vector<int>& ids);
+  // Points `ids` (all held by level k's father, none by level k) into level k.
+  void bring_into(std::size_t k, const std::vector<int>& ids);
   // Adds points `ids` (2 states each) to a level: their means, covariance
   // against the level's states and among themselves, and rows of Phi.
   void append(Level& level, const std::vector<int>& ids, const Eigen::VectorXd& x, const Eigen::MatrixXd& p_cols,
@@ -161,6 +170,10 @@ class CekfBackend : public filters::FilterBackend {
   std::size_t union_points(std::size_t k) const;
   // Multiply-adds of composing them.
   double composition_work(std::size_t k) const;
+  // Multiply-adds of merging local map k into the oldest map as it is: what
+  // composing k - 1 and k saves (one merge takes both in), and so what a
+  // composition may cost to pay.
+  double merge_work(std::size_t k) const;
 
   // The oldest two maps folded into one: the first step of the collapse,
   // done a slice of B's columns per prediction while the chain goes on.

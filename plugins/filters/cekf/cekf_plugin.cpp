@@ -16,6 +16,7 @@ struct CekfNodeOptions {
   bool merge_in_background = CekfOptions{}.merge_in_background;
   int composed_map_max_walls = CekfOptions{}.composed_map_max_points / 2;
   double composition_work_max = CekfOptions{}.composition_work_max;
+  double composition_cost_weight = CekfOptions{}.composition_cost_weight;
   double global_update_period = 0;  // s; 0: never on a timer
 
   CekfOptions backend() const {
@@ -26,6 +27,7 @@ struct CekfNodeOptions {
     o.merge_in_background = merge_in_background;
     o.composed_map_max_points = 2 * composed_map_max_walls;
     o.composition_work_max = composition_work_max;
+    o.composition_cost_weight = composition_cost_weight;
     return o;
   }
 };
@@ -53,6 +55,10 @@ const core::ParamTable<CekfNodeOptions>& cekf_params() {
           .add("composition_work_max", &C::composition_work_max, "multiply-adds",
                "A composition is done in one step: only while it costs at most this (0: no bound)")
           .range(0, 1e15)
+          .add("composition_cost_weight", &C::composition_cost_weight, "",
+               "... and while this many times its multiply-adds are at most those of the merge it saves "
+               "(0: whenever it fits)")
+          .range(0, 1e6)
           .add("global_update_period", &C::global_update_period, "s",
                "Also do a global update this often (0: never on a timer)")
           .range(0, 1e6);
