@@ -15,7 +15,7 @@ namespace {
 
 const std::vector<std::string> kTopLevelKeys = {"description", "transport", "output_dir",
                                                 "seed",        "robot",     "nodes"};
-const std::vector<std::string> kNodeKeys = {"name", "plugin", "params", "publishes", "subscribes"};
+const std::vector<std::string> kNodeKeys = {"name", "plugin", "params", "publishes", "subscribes", "thread"};
 
 bool is_word(const std::string& s, bool allow_dash) {
   if (s.empty()) return false;
@@ -108,6 +108,11 @@ void apply_override(ConfigNode& root, const Override& o,
     node->set("plugin", value, where);
     return;
   }
+  if (field == "thread") {
+    if (path.size() != 2 || !value.is_scalar()) throw InputError(where, "'" + o.key + "' takes true or false");
+    node->set("thread", value, where);
+    return;
+  }
   if (field == "publishes" || field == "subscribes" || field == "params") {
     if (path.size() < 3) throw InputError(where, "'" + o.key + "' needs a key after '" + field + "'");
     ConfigNode* section = node->find(field);
@@ -154,6 +159,10 @@ NodeConfig parse_node(const ConfigNode& n, std::size_t index, std::set<std::stri
   node.plugin = scalar_field(n, "plugin", path, true);
   node.plugin_location = n.at("plugin").location();
   node.plugin_in_file = node.plugin;
+  if (const ConfigNode* t = n.find("thread")) {
+    node.own_thread = t->as_bool(path + ".thread");
+    node.thread_location = t->location();
+  }
   for (const char* section : {"params", "publishes", "subscribes"}) {
     const ConfigNode* s = n.find(section);
     ConfigNode value = s ? *s : ConfigNode::map(n.location());
@@ -393,6 +402,14 @@ PipelinePlan validate_pipeline(const PipelineConfig& config, const Registry& reg
     np.params = validate_params(node, plugin->spec, registry, errors, plan.notes);
     check_ports(node, plugin->spec, true, channels, np.wiring.publishes, errors);
     check_ports(node, plugin->spec, false, channels, np.wiring.subscribes, errors);
+    np.own_thread = node.own_thread;
+    // A node on its own thread must not send: what it sent would reach
+    // the others at a moment of the thread's choosing.
+    if (node.own_thread && (plugin->spec.kind == PluginKind::Source || !np.wiring.publishes.empty()))
+      errors.emplace_back(node.thread_location,
+                          node.key_path + ".thread: a thread of its own is for nodes that publish nothing (sinks); " +
+                              (np.wiring.publishes.empty() ? std::string("this is a source")
+                                                           : "this one publishes '" + np.wiring.publishes.begin()->first + "'"));
     plan.nodes.push_back(std::move(np));
   }
   check_channels(channels, all_known, errors);

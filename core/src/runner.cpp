@@ -45,7 +45,14 @@ namespace {
 const char* kControlChannel = "WALLSLAM_CONTROL";
 
 struct Instance {
-  const NodePlan* plan;
+  Instance() = default;
+  Instance(Instance&&) = default;
+  Instance& operator=(Instance&&) = default;
+  // A node's own thread ends before the node it works for.
+  ~Instance() {
+    if (context) context->stop_own_thread();
+  }
+  const NodePlan* plan = nullptr;
   std::unique_ptr<NodeMetrics> metrics;
   std::unique_ptr<NodeContext> context;
   std::unique_ptr<Node> node;
@@ -455,6 +462,7 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
         np.name, np.plugin->spec, np.params, np.wiring, bus, plan.robot,
         derive_seed(plan.config.seed, np.name.c_str()), report.output_dir, *inst.metrics);
     inst.context->set_run_label(label);
+    if (np.own_thread) inst.context->run_on_own_thread();
     inst.node = np.plugin->factory(*inst.context);
     inst.source = dynamic_cast<SourceNode*>(inst.node.get());
     nodes.push_back(std::move(inst));
@@ -468,6 +476,13 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
     for (auto& i : nodes)
       if (i.plan->name == name && !i.finished) {
         i.finished = true;
+        // What a node's own thread had left, then the node's outputs, even
+        // when a handler there failed.
+        try {
+          i.context->drain_own_thread();
+        } catch (const std::exception&) {
+          if (!failure) failure = std::current_exception();
+        }
         try {
           i.node->finish();
         } catch (const std::exception&) {

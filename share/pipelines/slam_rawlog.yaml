@@ -62,5 +62,6 @@ nodes:
     subscribes: { map: MAP, pose: POSE, scan: SCAN }
   - name: octomap
     plugin: octomap_builder
-    params: { scan_every: 10 }   # every 10th scan (2 s of a 5 Hz laser): ray casting is the dearest sink
+    thread: true                 # ray casting is the dearest sink: beside the rest, on a thread of its own
+    params: { scan_every: 10 }   # every 10th scan (2 s of a 5 Hz laser)
     subscribes: { scan: SCAN, pose: POSE }

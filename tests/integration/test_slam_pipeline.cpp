@@ -81,6 +81,15 @@ TEST(SlamPipeline, EqualRunsGiveEqualBytes) {
     EXPECT_EQ(read_file(a.dir / f), read_file(b.dir / f)) << f;
 }
 
+TEST(SlamPipeline, ASinkOnAThreadOfItsOwnWritesTheSameBytes) {
+  TempDir dir("slam_sink_thread");
+  const SlamRun threaded = run_slam(dir, "threaded");  // the pipeline's octomap has `thread: true`
+  const SlamRun inline_run = run_slam(dir, "inline", {"octomap.thread=false"});
+  for (const char* f : {"octomap.bt", "octomap_height.png", "slam.tum", "map.json"})
+    EXPECT_EQ(read_file(threaded.dir / f), read_file(inline_run.dir / f)) << f;
+  EXPECT_EQ(threaded.metrics["nodes"]["octomap"]["counters"], inline_run.metrics["nodes"]["octomap"]["counters"]);
+}
+
 TEST(SlamPipeline, WritesAScene3DAndAnOctomapThatTheirToolsRead) {
   TempDir dir("slam_scene_octomap");
   const SlamRun run = run_slam(dir, "run");

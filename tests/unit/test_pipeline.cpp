@@ -179,3 +179,21 @@ TEST_F(Fixture, ANodeThatReadsItsOwnOutputIsRefused) {
     named |= m.find("slam.odometry: channel 'POSE' is written by the same node (slam.pose)") != std::string::npos;
   EXPECT_TRUE(named) << ::testing::PrintToString(e);
 }
+
+TEST_F(Fixture, AThreadOfItsOwnIsForNodesThatPublishNothing) {
+  const PipelinePlan plan = validate_pipeline(
+      load_pipeline(write(replace(kGood, "plugin: recorder\n", "plugin: recorder\n    thread: true\n")), Variables(), {}),
+      registry);
+  EXPECT_TRUE(plan.find("sink")->own_thread);
+  EXPECT_FALSE(plan.find("slam")->own_thread);
+  // The relay publishes its pose: its sends would come at the thread's moments.
+  EXPECT_EQ(one_error(replace(kGood, "plugin: relay\n", "plugin: relay\n    thread: true\n")),
+            file() + ":11:13: nodes[1] (slam).thread: a thread of its own is for nodes that publish nothing "
+                     "(sinks); this one publishes 'pose'");
+  EXPECT_NE(one_error(replace(kGood, "plugin: recorder\n", "plugin: recorder\n    thread: maybe\n"))
+                .find("nodes[2] (sink).thread: expected true or false"),
+            std::string::npos);
+  // And from the command line.
+  const PipelinePlan set = validate_pipeline(load_pipeline(write(kGood), Variables(), {Override::parse("sink.thread=true")}), registry);
+  EXPECT_TRUE(set.find("sink")->own_thread);
+}

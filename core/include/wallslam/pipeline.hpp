@@ -26,6 +26,8 @@ struct NodeConfig {
   SourceLocation location;
   SourceLocation plugin_location;  // where the plugin name was written
   std::string key_path;        // "nodes[2] (slam)"
+  bool own_thread = false;     // `thread: true`: its handlers on a thread of its own
+  SourceLocation thread_location;
 };
 
 struct PipelineConfig {
@@ -65,6 +67,7 @@ struct NodePlan {
   const RegisteredPlugin* plugin = nullptr;
   Params params;
   NodeContext::Wiring wiring;
+  bool own_thread = false;
 };
 
 struct PipelinePlan {

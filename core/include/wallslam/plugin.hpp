@@ -16,6 +16,7 @@
 
 #include "wallslam/bus.hpp"
 #include "wallslam/metrics.hpp"
+#include "wallslam/node_worker.hpp"
 #include "wallslam/params.hpp"
 #include "wallslam/robot.hpp"
 
@@ -161,6 +162,8 @@ class NodeContext {
   // Calls `handler(const Msg&)` for every message on the wired channel; does
   // nothing if the optional port is unwired. Messages of another type on the
   // channel are counted as faults and dropped.
+  // On a node with a thread of its own (run_on_own_thread), the handler
+  // runs there, in the messages' order.
   template <class Msg, class Handler>
   void subscribe(const std::string& port, Handler&& handler) {
     check_port(port, Msg::getHash(), /*publish=*/false);
@@ -169,7 +172,7 @@ class NodeContext {
     auto fn = std::function<void(const Msg&)>(std::forward<Handler>(handler));
     NodeMetrics* metrics = &metrics_;
     std::string channel = it->second;
-    bus_.subscribe(channel, [fn, metrics, channel, port](const uint8_t* data, std::size_t size) {
+    auto deliver = [fn, metrics, channel, port](const uint8_t* data, std::size_t size) {
       metrics->received(port);
       Msg msg;
       if (msg.decode(data, 0, static_cast<int>(size)) < 0) {
@@ -179,8 +182,29 @@ class NodeContext {
       }
       ScopedStageTimer timer(*metrics);
       fn(msg);
+    };
+    NodeWorker* worker = worker_.get();
+    if (!worker) {
+      bus_.subscribe(channel, deliver);
+      return;
+    }
+    bus_.subscribe(channel, [deliver, worker](const uint8_t* data, std::size_t size) {
+      worker->post([deliver, bytes = std::vector<uint8_t>(data, data + size)] { deliver(bytes.data(), bytes.size()); });
     });
   }
+
+  // The node's handlers on a thread of its own (`thread: true`; see
+  // node_worker.hpp): before the node subscribes, for a node that
+  // publishes nothing.
+  void run_on_own_thread() { worker_ = std::make_unique<NodeWorker>(); }
+  bool has_own_thread() const { return worker_ != nullptr; }
+  // Waits for the node's thread to handle every message delivered so far
+  // (before its finish()); throws what a handler threw.
+  void drain_own_thread() {
+    if (worker_) worker_->drain();
+  }
+  // Ends the thread, leaving undone what it has not begun.
+  void stop_own_thread() { worker_.reset(); }
 
  private:
   void check_port(const std::string& port, int64_t hash, bool publish) const;
@@ -195,6 +219,7 @@ class NodeContext {
   std::filesystem::path output_dir_;
   NodeMetrics& metrics_;
   std::string run_label_;
+  std::unique_ptr<NodeWorker> worker_;
 };
 
 // Every plugin instance. Sinks flush in finish(); the runner calls it once at
