@@ -15,15 +15,17 @@ using MatrixXe = LongMatrix;
 
 namespace {
 
-// P_BB0 - P_BA0 Psi P_A0B' (B' a subset of B's columns, `right`): Psi P_A0B'
-// in long double, where Psi cancels most of its digits, and the large
-// product in double, where Eigen's blocked kernels make it cheap. Within
-// 1e-9 of the EKF as summing it all in long double was (CekfEquivalence).
-MatrixXd folded_covariance(const MatrixXd& p_bb0, const MatrixXd& p_a0b, const MatrixXd& right, const MatrixXe& psi) {
+// out = P_BB0 - P_BA0 Psi P_A0B', `out` holding P_BB0 (B' a subset of B's
+// columns, `right`): Psi P_A0B' in long double, where Psi cancels most of
+// its digits, and the large product in double, where Eigen's blocked
+// kernels make it cheap. Within 1e-9 of the EKF as summing it all in long
+// double was (CekfEquivalence). In place: a merge's slices of a large map
+// would otherwise allocate (and the kernel fault in) pages of their size,
+// slice after slice.
+void subtract_folded(Eigen::Ref<MatrixXd> out, const Eigen::Ref<const MatrixXd>& p_a0b,
+                     const Eigen::Ref<const MatrixXd>& right, const MatrixXe& psi) {
   const MatrixXd psi_right = (psi * right.cast<long double>()).cast<double>();
-  MatrixXd p = p_bb0;
-  p.noalias() -= p_a0b.transpose() * psi_right;
-  return p;
+  out.noalias() -= p_a0b.transpose() * psi_right;
 }
 
 }  // namespace
@@ -333,7 +335,8 @@ CekfBackend::FoldStart CekfBackend::fold_start(const Level& father, const Level&
 
 CekfBackend::Level CekfBackend::fold(const Level& father, const Level& son, FoldStart s) const {
   const MatrixXd p_ab = son.phi(Eigen::all, s.a0_rows) * s.p_a0b;
-  const MatrixXd p_bb = folded_covariance(father.p(s.b_idx, s.b_idx), s.p_a0b, s.p_a0b, son.info.psi_block(s.a0_rows));
+  MatrixXd p_bb = father.p(s.b_idx, s.b_idx);
+  subtract_folded(p_bb, s.p_a0b, s.p_a0b, son.info.psi_block(s.a0_rows));
   Level f = std::move(s.folded);
   f.p.resize(f.x.size(), f.x.size());
   f.p << son.p, p_ab, p_ab.transpose(), p_bb;
@@ -492,11 +495,12 @@ void CekfBackend::merge_slice(Merge& m, const Eigen::Ref<const MatrixXd>& root_p
   if (w <= 0 || left <= 0) return;
   const std::vector<Index> rows(f.b_idx.begin() + c0, f.b_idx.end()), cols(rows.begin(), rows.begin() + w);
   const MatrixXd slice = f.p_a0b.middleCols(c0, w);
-  f.folded.p.block(0, na + c0, na, w) = m.phi_a0 * slice;
+  f.folded.p.block(0, na + c0, na, w).noalias() = m.phi_a0 * slice;
   // P_BB is symmetric: the slice's columns from the diagonal down, and
   // their mirror in the rows above.
   auto lower = f.folded.p.block(na + c0, na + c0, left, w);
-  lower = folded_covariance(root_p(rows, cols), f.p_a0b.rightCols(left), slice, m.psi_e);
+  lower = root_p(rows, cols);
+  subtract_folded(lower, f.p_a0b.rightCols(left), slice, m.psi_e);
   f.folded.p.block(na + c0, na + c0 + w, w, left - w) = lower.bottomRows(left - w).transpose();
 }
 
