@@ -69,8 +69,11 @@ def build_type(build):
 def revision():
     try:
         out = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=True)
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True,
-                               text=True, check=True).stdout.strip()
+        # The report's own outputs from an earlier run do not make the tree
+        # measured another one.
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".",
+                                ":(exclude)bench/results.json", ":(exclude)docs/performance.md",
+                                ":(exclude)docs/performance"], capture_output=True, text=True, check=True).stdout.strip()
         return out.stdout.strip() + ("+changes" if dirty else "")
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
