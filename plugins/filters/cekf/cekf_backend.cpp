@@ -28,6 +28,11 @@ void subtract_folded(Eigen::Ref<MatrixXd> out, const Eigen::Ref<const MatrixXd>&
   out.noalias() -= p_a0b.transpose() * psi_right;
 }
 
+// A merge's multiply-adds for one column of B: its P_AB (na r), Psi P_A0B
+// (r^2) and P_BB from the diagonal down (the `left` columns from it on, r
+// each).
+double merge_column_work(double na, double r, double left) { return na * r + r * r + left * r; }
+
 }  // namespace
 
 void CekfBackend::reset(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov) {
@@ -408,8 +413,7 @@ double CekfBackend::merge_work(std::size_t k) const {
   const Level& son = levels_[k];
   const double r = 3.0 + 2.0 * static_cast<double>(son.from_father.size());
   const double b = std::max(0.0, static_cast<double>(levels_[0].size()) - r);
-  // Its P_AB, Psi P_A0B and P_BB on and below the diagonal (begin_merge).
-  return b * (static_cast<double>(son.size()) * r + r * r + b * r / 2);
+  return b * merge_column_work(static_cast<double>(son.size()), r, b / 2);  // b/2 columns left on average
 }
 
 void CekfBackend::compose_at(std::size_t k) {
@@ -451,12 +455,11 @@ void CekfBackend::begin_merge() {
   m.phi_a0 = m.son.phi(Eigen::all, m.start.a0_rows);
   const Index na = m.son.size(), nb = static_cast<Index>(m.start.b_idx.size()), n = na + nb;
   m.start.folded.p.resize(n, n);
-  // The slices: a column of B costs its P_AB (na r), Psi P_A0B (r^2) and
-  // P_BB on and below the diagonal (the columns left, times r).
+  // The slices, of about `work` each.
   const double r = static_cast<double>(m.start.a0_rows.size()), work = options_.merge_work_per_step;
   for (Index done = 0; done < nb;) {
     const Index left = nb - done;
-    const double per_column = double(na) * r + r * r + double(left) * r;
+    const double per_column = merge_column_work(double(na), r, double(left));
     const Index w = work > 0 ? std::clamp(static_cast<Index>(work / per_column), Index(1), left) : left;
     m.offsets.push_back(done);
     m.widths.push_back(w);
