@@ -90,6 +90,24 @@ std::vector<int> WallSlam::walls_near(const Observation& o) const {
   return grid_.near(0.5 * (o.world[0] + o.world[1]), 0.5 * (o.world[1] - o.world[0]).norm() + 10.0);
 }
 
+void WallSlam::bring_up_walls_near(const std::vector<Observation>& obs) {
+  std::vector<int> points;
+  const auto add = [&](int id) {
+    if (id < 0 || id >= static_cast<int>(walls_.size())) return;
+    const MapWall& w = walls_[static_cast<std::size_t>(id)];
+    if (w.removed) return;
+    points.push_back(w.p[0]);
+    points.push_back(w.p[1]);
+  };
+  for (const Observation& o : obs) {
+    add(o.msg->map_id);
+    for (int id : walls_near(o)) add(id);
+  }
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (!points.empty()) backend_->activate(points);
+}
+
 void WallSlam::fuse_pieces(std::vector<Observation>& obs, const std::vector<WallDecision>& decisions) {
   for (std::size_t i = 0; i < obs.size(); ++i) {
     const int k = decisions[i].fused_into;

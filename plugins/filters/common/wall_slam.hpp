@@ -272,6 +272,11 @@ class WallSlam {
   WallDecision associate(const Observation& o, const std::vector<int>& matched_by);
   // Map walls whose cells meet the observation's surroundings.
   std::vector<int> walls_near(const Observation& o) const;
+  // Every map wall the scan's observations may be gated against, brought
+  // up to date at once (distance() reads them exact, a wall at a time):
+  // each level of the compressed filter's chain then grows once a scan,
+  // not once a wall. Nothing for the EKF.
+  void bring_up_walls_near(const std::vector<Observation>& obs);
   // A wall matched earlier in this scan that the observation fits as well (-1: none).
   int taken_wall_fitted(const Observation& o, int proposed, const std::vector<int>& matched_by);
   // The pieces merged (WallDecision::fused_into) into the observations they join.
