@@ -197,7 +197,6 @@ class NodeContext {
   // node_worker.hpp): before the node subscribes, for a node that
   // publishes nothing.
   void run_on_own_thread() { worker_ = std::make_unique<NodeWorker>(); }
-  bool has_own_thread() const { return worker_ != nullptr; }
   // Waits for the node's thread to handle every message delivered so far
   // (before its finish()); throws what a handler threw.
   void drain_own_thread() {

@@ -51,7 +51,7 @@ WallDecision WallSlam::associate(const Observation& o, const std::vector<int>& m
   // Nearest neighbour among the other walls around the observation.
   int best = -1, inside = 0;
   double best_d = options_.gate_chi2;
-  for (int id : walls_near(o)) {
+  for (int id : o.candidates) {
     if (id == proposed || matched_by[static_cast<std::size_t>(id)] >= 0) continue;
     const auto d = distance(o, walls_[static_cast<std::size_t>(id)]);
     if (!d || *d > options_.gate_chi2) continue;
@@ -79,7 +79,7 @@ int WallSlam::taken_wall_fitted(const Observation& o, int proposed, const std::v
     return d && *d <= options_.gate_chi2;
   };
   if (fits(proposed)) return proposed;
-  for (int id : walls_near(o))
+  for (int id : o.candidates)
     if (id != proposed && fits(id)) return id;
   return -1;
 }
@@ -90,7 +90,7 @@ std::vector<int> WallSlam::walls_near(const Observation& o) const {
   return grid_.near(0.5 * (o.world[0] + o.world[1]), 0.5 * (o.world[1] - o.world[0]).norm() + 10.0);
 }
 
-void WallSlam::bring_up_walls_near(const std::vector<Observation>& obs) {
+void WallSlam::bring_up_candidates(std::vector<Observation>& obs) {
   std::vector<int> points;
   const auto add = [&](int id) {
     if (id < 0 || id >= static_cast<int>(walls_.size())) return;
@@ -99,9 +99,10 @@ void WallSlam::bring_up_walls_near(const std::vector<Observation>& obs) {
     points.push_back(w.p[0]);
     points.push_back(w.p[1]);
   };
-  for (const Observation& o : obs) {
+  for (Observation& o : obs) {
+    o.candidates = walls_near(o);
     add(o.msg->map_id);
-    for (int id : walls_near(o)) add(id);
+    for (int id : o.candidates) add(id);
   }
   std::sort(points.begin(), points.end());
   points.erase(std::unique(points.begin(), points.end()), points.end());

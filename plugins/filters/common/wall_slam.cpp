@@ -98,7 +98,7 @@ void WallSlam::observe_walls(const msgs::wall_observations_t& scan) {
     decisions.resize(obs.size());
     fuse_pieces(obs, decisions);
   } else {
-    bring_up_walls_near(obs);
+    bring_up_candidates(obs);
     std::vector<int> matched_by(walls_.size(), -1);  // the observation of this scan that matched each wall
     for (std::size_t i = 0; i < obs.size(); ++i) {
       const Observation& o = obs[i];

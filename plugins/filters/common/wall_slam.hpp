@@ -263,6 +263,9 @@ class WallSlam {
     // its bearing and that bearing's variance.
     bool end_real[2] = {false, false};
     double end_bearing[2] = {0, 0}, end_var[2] = {0, 0};
+    // The map walls around it that it may be matched with (walls_near),
+    // found once a scan by bring_up_candidates.
+    std::vector<int> candidates;
   };
   Observation prepare(const core::msgs::wall_observation_t& w, const SensorGeometry& geometry) const;
   // Mahalanobis distance of an observation from a map wall (nullopt: no overlap).
@@ -272,11 +275,11 @@ class WallSlam {
   WallDecision associate(const Observation& o, const std::vector<int>& matched_by);
   // Map walls whose cells meet the observation's surroundings.
   std::vector<int> walls_near(const Observation& o) const;
-  // Every map wall the scan's observations may be gated against, brought
+  // Each observation's candidates, and every map wall among them brought
   // up to date at once (distance() reads them exact, a wall at a time):
   // each level of the compressed filter's chain then grows once a scan,
-  // not once a wall. Nothing for the EKF.
-  void bring_up_walls_near(const std::vector<Observation>& obs);
+  // not once a wall. Nothing for the EKF. Before associate().
+  void bring_up_candidates(std::vector<Observation>& obs);
   // A wall matched earlier in this scan that the observation fits as well (-1: none).
   int taken_wall_fitted(const Observation& o, int proposed, const std::vector<int>& matched_by);
   // The pieces merged (WallDecision::fused_into) into the observations they join.
