@@ -377,6 +377,24 @@ TEST(FrontierSearch, FindsTheWayOutOfTheBoxAndAPathToIt) {
   EXPECT_TRUE(f.search(g, {0, 0}, Region{-9, -9, 9, 9}).empty());
 }
 
+TEST(FrontierSearch, FrontiersBeyondAWayOutClosedBehindTheRobotAreReachedOverItsTracks) {
+  // The robot came into the box through its opening; hits across the
+  // opening (returns grazed in a cluttered corner) then close it.
+  OccupancyGrid g({-20, -20, 20, 20}, long_beams());
+  for (int i = 0; i < 3; ++i) g.insert(box_scan({0, 0}));
+  std::vector<Beam> across;
+  for (double y = -4; y <= 4; y += 0.25) across.push_back({{0, y}, {10.5, y}, true});
+  for (int i = 0; i < 3; ++i) g.insert(across);
+  FrontierSearch f;
+  const Region everywhere{-20, -20, 20, 20};
+  EXPECT_TRUE(f.search(g, {0, 0}, everywhere).empty()) << "no way out through free cells";
+  for (double x = 0; x <= 18; x += 0.2) g.mark_driven({x, 0});
+  const auto frontiers = f.search(g, {0, 0}, everywhere, /*through_driven=*/true);
+  ASSERT_FALSE(frontiers.empty());
+  for (const auto& fr : frontiers) EXPECT_GT(fr.goal_xy.x(), 10.0);
+  EXPECT_GE(f.path_to(g, frontiers.front().goal).size(), 2u);
+}
+
 TEST(FrontierSearch, CellsDrivenOverStayPassableWhateverTheBeamsSayLater) {
   // Out through the box's opening and on east; then something (the ground
   // of a slope, say) is hit right across that way out.

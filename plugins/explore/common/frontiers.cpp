@@ -62,8 +62,9 @@ void FrontierSearch::dijkstra(const OccupancyGrid& g, const Eigen::Vector2i& sta
   }
 }
 
-std::vector<Frontier> FrontierSearch::search(const OccupancyGrid& g, const Vec2& robot, const Region& region) {
-  dijkstra(g, g.cell(robot));
+std::vector<Frontier> FrontierSearch::search(const OccupancyGrid& g, const Vec2& robot, const Region& region,
+                                             bool through_driven) {
+  dijkstra(g, g.cell(robot), through_driven);
   const std::size_t n = dist_.size();
   // Free, next to unknown, and not next to an obstacle: the cells along a
   // wall whose far side is unknown are no way into the unknown.

@@ -30,7 +30,9 @@ class FrontierSearch {
   explicit FrontierSearch(FrontierOptions o = {}) : o_(o) {}
   // Distances from `robot` through free space; then the frontiers inside
   // `region` that can be reached, nearest first.
-  std::vector<Frontier> search(const OccupancyGrid& grid, const Vec2& robot, const Region& region);
+  // With `through_driven`, as plan().
+  std::vector<Frontier> search(const OccupancyGrid& grid, const Vec2& robot, const Region& region,
+                               bool through_driven = false);
   // Only the distances from `robot` (for path_to); with `through_driven`,
   // the cells the robot drove over are passable whatever the beams said of
   // them since (the way back to where it came from).

@@ -67,7 +67,11 @@ class FrontierExplorer : public Strategy {
   // Picks the frontier to go to; false when none is left.
   bool plan(const Pose2& pose) {
     planned_at_ = parts_.motion.now();
-    const auto frontiers = search_.search(grid(), pose.position(), parts_.region);
+    // The cells driven over are a way out whatever the beams said of them
+    // since: returns grazed in a cluttered corner close the cells behind the
+    // robot, and with no way left to any frontier it called the site
+    // explored (lab, seeds 1, 3 and 8: at 41 % coverage after 200 s).
+    const auto frontiers = search_.search(grid(), pose.position(), parts_.region, true);
     const Frontier* best = nullptr;
     double best_score = -1;
     for (const auto& f : frontiers) {
