@@ -286,6 +286,28 @@ TEST(WallAssociation, AWallSeenThroughIsJudgedBadAndADoorwayIsNot) {
   EXPECT_EQ(doorway.stats().seen_through, 0);
 }
 
+TEST(WallAssociation, AWallSeenALittleOffAtAGrazingAngleIsNotSeenThrough) {
+  // A long wall to the left along the heading, seen far ahead 0.3 m beyond
+  // its line (the pose a little off; not matched): at 7-15 degrees the rays
+  // end 1-2 m past the wall along them, but only 0.3 m behind it.
+  const Vec side0(0, 2), side1(20, 2);
+  const auto drive = [&](WallSlam& slam, const Vec& seen0, const Vec& seen1) {
+    for (int k = 1; k <= 10; ++k) {
+      const int64_t t = 1000000 + 200000 * k;
+      slam.predict(stay(t, 1e-3, 1e-4));
+      slam.observe_walls(scan(t, {observe(kOrigin, seen0, seen1, -1, false), observe(kOrigin, kAhead0, kAhead1, 0, false)}));
+    }
+  };
+  WallSlam grazed = map_of({kAhead0, kAhead1, side0, side1});
+  drive(grazed, Vec(10, 2.3), Vec(20, 2.3));
+  EXPECT_EQ(grazed.stats().seen_through, 0);
+  EXPECT_TRUE(grazed.bad_walls().empty());
+  // Well behind it (a room 3 m beyond), the same rays do see through it.
+  WallSlam through = map_of({kAhead0, kAhead1, side0, side1});
+  drive(through, Vec(10, 5), Vec(20, 5));
+  EXPECT_GT(through.stats().seen_through, 0);
+}
+
 TEST(WallAssociation, AScanWhoseTiltIsUnknownUpdatesTheMapButAddsNoWall) {
   // The IMU is out: the tilt the motion carries is the last one measured,
   // and a line may be the ground seen on a slope.

@@ -43,12 +43,19 @@ uint32_t WallSlam::seen_through(const MapWall& w, const Vec2& sensor, const std:
   const Vec2 a = backend_->point(w.p[0]), b = backend_->point(w.p[1]);
   const double length = (b - a).norm(), margin = options_.see_through_margin;
   if (length <= 2 * margin) return 0;
+  // The wall's normal pointing away from the sensor: how far a point lies
+  // behind the wall is measured across the wall, not along the ray (a
+  // point a few centimetres behind it, seen at a grazing angle, lies a
+  // metre beyond along its ray: the wall itself seen a little off).
+  Vec2 away(a.y() - b.y(), b.x() - a.x());
+  away /= length;
+  if (away.dot(sensor - a) > 0) away = -away;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (std::size_t k = 0; k < beyond.size(); ++k) {
     const Vec2& q = beyond[k];
     const auto c = crossing(sensor, q, a, b);
     if (!c) continue;
-    const double along = c->y() * length, behind = (1 - c->x()) * (q - sensor).norm();
+    const double along = c->y() * length, behind = away.dot(q - a);
     if (along <= margin || along >= length - margin || behind <= margin) continue;
     if (std::abs(c->x() * rise[k]) > options_.see_through_max_rise) continue;
     lo = std::min(lo, along);
