@@ -377,14 +377,21 @@ TEST(FrontierSearch, FindsTheWayOutOfTheBoxAndAPathToIt) {
   EXPECT_TRUE(f.search(g, {0, 0}, Region{-9, -9, 9, 9}).empty());
 }
 
-TEST(FrontierSearch, FrontiersBeyondAWayOutClosedBehindTheRobotAreReachedOverItsTracks) {
-  // The robot came into the box through its opening; hits across the
-  // opening (returns grazed in a cluttered corner) then close it.
+// The box seen from inside, then its opening (x = 10.5) hit all across by
+// beams from x = `from` (grazed returns, the ground of a slope).
+OccupancyGrid box_closed_by_hits_from(double from) {
   OccupancyGrid g({-20, -20, 20, 20}, long_beams());
   for (int i = 0; i < 3; ++i) g.insert(box_scan({0, 0}));
   std::vector<Beam> across;
-  for (double y = -4; y <= 4; y += 0.25) across.push_back({{0, y}, {10.5, y}, true});
+  for (double y = -4; y <= 4; y += 0.25) across.push_back({{from, y}, {10.5, y}, true});
   for (int i = 0; i < 3; ++i) g.insert(across);
+  return g;
+}
+
+TEST(FrontierSearch, FrontiersBeyondAWayOutClosedBehindTheRobotAreReachedOverItsTracks) {
+  // The robot came into the box through its opening; hits across the
+  // opening (returns grazed in a cluttered corner) then close it.
+  OccupancyGrid g = box_closed_by_hits_from(0);
   FrontierSearch f;
   const Region everywhere{-20, -20, 20, 20};
   EXPECT_TRUE(f.search(g, {0, 0}, everywhere).empty()) << "no way out through free cells";
@@ -398,11 +405,7 @@ TEST(FrontierSearch, FrontiersBeyondAWayOutClosedBehindTheRobotAreReachedOverIts
 TEST(FrontierSearch, CellsDrivenOverStayPassableWhateverTheBeamsSayLater) {
   // Out through the box's opening and on east; then something (the ground
   // of a slope, say) is hit right across that way out.
-  OccupancyGrid g({-20, -20, 20, 20}, long_beams());
-  for (int i = 0; i < 3; ++i) g.insert(box_scan({0, 0}));
-  std::vector<Beam> across;
-  for (double y = -4; y <= 4; y += 0.25) across.push_back({{16, y}, {10.5, y}, true});
-  for (int i = 0; i < 3; ++i) g.insert(across);
+  OccupancyGrid g = box_closed_by_hits_from(16);
   FrontierSearch f;
   const Eigen::Vector2i home = g.cell({0, 0});
   f.plan(g, {18, 0});
