@@ -295,7 +295,8 @@ TEST(WallAssociation, AWallSeenALittleOffAtAGrazingAngleIsNotSeenThrough) {
     for (int k = 1; k <= 10; ++k) {
       const int64_t t = 1000000 + 200000 * k;
       slam.predict(stay(t, 1e-3, 1e-4));
-      slam.observe_walls(scan(t, {observe(kOrigin, seen0, seen1, -1, false), observe(kOrigin, kAhead0, kAhead1, 0, false)}));
+      slam.observe_walls(
+          scan(t, {observe(kOrigin, seen0, seen1, -1, false), observe(kOrigin, kAhead0, kAhead1, 0, false)}));
     }
   };
   WallSlam grazed = map_of({kAhead0, kAhead1, side0, side1});
