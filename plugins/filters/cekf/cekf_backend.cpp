@@ -251,8 +251,7 @@ bool CekfBackend::update(const std::vector<int>& ids, const VectorXd& innovation
   }
   a.x.noalias() += w * innovation;
   a.x(2) = geometry::wrap_angle(a.x(2));
-  a.p.noalias() -= w * pht.transpose();
-  filters::symmetrize(a.p);
+  filters::subtract_symmetric(a.p, w, pht);
   if (const auto bad = filters::negative_variance(a.p, idx))
     report("step " + std::to_string(steps_) + ": covariance lost positive definiteness (visible state " + std::to_string(*bad) + ")");
   return true;

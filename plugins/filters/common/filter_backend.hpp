@@ -109,6 +109,11 @@ class BackendCopy : public std::unique_ptr<FilterBackend> {
 // Makes a matrix exactly symmetric, in place (no temporary).
 void symmetrize(Eigen::MatrixXd& m);
 
+// The update of a covariance, p <- p - w pht' made exactly symmetric, in one
+// pass over p: the same numbers as `p -= w * pht.transpose()` followed by
+// symmetrize(p), each product summed in the same order (w and pht n x m).
+void subtract_symmetric(Eigen::MatrixXd& p, const Eigen::MatrixXd& w, const Eigen::MatrixXd& pht);
+
 // The first of the states `idx` whose variance has gone negative (beyond
 // rounding), if any; a variance of exactly zero (a state fixed by
 // definition, like the first pose) is fine.

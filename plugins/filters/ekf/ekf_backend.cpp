@@ -64,8 +64,7 @@ bool EkfBackend::update(const std::vector<int>& ids, const Eigen::VectorXd& inno
   const Eigen::MatrixXd w = llt.solve(pht.transpose()).transpose();  // P H^T S^-1
   x_ += w * innovation;
   x_(2) = geometry::wrap_angle(x_(2));
-  p_.noalias() -= w * pht.transpose();
-  filters::symmetrize(p_);
+  filters::subtract_symmetric(p_, w, pht);
   if (const auto bad = filters::negative_variance(p_, idx))
     report("step " + std::to_string(steps_) + ": covariance lost positive definiteness (state " + std::to_string(*bad) + ")");
   return true;
