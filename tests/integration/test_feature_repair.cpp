@@ -102,7 +102,7 @@ TEST(FeatureRepair, OffTakesBadWallsOutWithoutGoingBack) {
 
 TEST(FeatureRepair, TheEkfAndTheCompressedFilterRepairAlike) {
   TempDir dir("repair_ekf_cekf");
-  const SiteRun c = run_site(dir, "cekf", {"slam.params.visible_map_max_walls=3"});
+  const SiteRun c = run_site(dir, "cekf", {"slam.params.visible_map_max_walls=3", "slam.params.plain_map_max_walls=0"});
   const SiteRun e = run_site(dir, "ekf", {"slam.plugin=ekf"});
   EXPECT_GE(c.metrics["nodes"]["slam"]["counters"]["max_chain_depth"].get<int>(), 3);
   ASSERT_GE(c.metrics["nodes"]["slam"]["records"]["repairs"].size(), 1u);

@@ -64,8 +64,9 @@ TEST(SlamPipeline, MapsTheYardAndBeatsDeadReckoning) {
 
 TEST(SlamPipeline, CompressedFilterGivesTheEkfTrajectory) {
   TempDir dir("slam_ekf_cekf");
-  // A small visible map, so that the chain of local maps is used.
-  const SlamRun c = run_slam(dir, "cekf", {"slam.params.visible_map_max_walls=3"});
+  // A small visible map, compressed from the start, so that the chain of
+  // local maps is used.
+  const SlamRun c = run_slam(dir, "cekf", {"slam.params.visible_map_max_walls=3", "slam.params.plain_map_max_walls=0"});
   const SlamRun e = run_slam(dir, "ekf", {"slam.plugin=ekf"});
   EXPECT_GE(c.metrics["nodes"]["slam"]["counters"]["max_chain_depth"].get<int>(), 3);
   EXPECT_GT(c.metrics["nodes"]["slam"]["counters"]["moved_up"].get<int>(), 10);

@@ -154,6 +154,30 @@ TEST(CekfEquivalence, SameAnswerAsTheEkfThroughAChainOfLocalMaps) {
   expect_equal_states(ekf, cekf);
 }
 
+TEST(CekfEquivalence, ThePlainMapIsFrozenOnlyBeyondItsSizeAndTheChainThenGrowsAsBefore) {
+  // The ring has 60 walls, 60 points; the plain map takes the first 40.
+  filters::EkfBackend ekf;
+  filters::CekfOptions o;
+  o.visible_map_max_points = 12;
+  o.plain_map_max_points = 40;
+  o.max_chain_depth = 100;
+  filters::CekfBackend cekf(o);
+  const DriveResult early = run(ekf, cekf, InitMethod::Full, 60, 1);
+  ASSERT_GT(cekf.point_ids().size(), 12u);  // more than a visible map holds...
+  ASSERT_LT(cekf.point_ids().size(), 40u);
+  EXPECT_EQ(early.max_depth, 0);             // ... and fewer than the plain map: one map
+  EXPECT_EQ(cekf.visible_maps_started(), 1);
+  EXPECT_EQ(early.moved_up, 0);
+  EXPECT_LT(early.max_pose_diff, 1e-12);
+  filters::EkfBackend ekf2;
+  filters::CekfBackend cekf2(o);
+  const DriveResult r = run(ekf2, cekf2, InitMethod::Full, 800, 1);
+  EXPECT_GE(r.max_depth, 3);   // past 40 points, visible maps of 12 again
+  EXPECT_GT(r.moved_up, 20);
+  EXPECT_LT(r.max_pose_diff, 1e-9);
+  expect_equal_states(ekf2, cekf2);
+}
+
 TEST(CekfEquivalence, PointsFromManyLevelsActivatedTogetherGiveTheSameAnswer) {
   filters::EkfBackend ekf;
   filters::CekfOptions o;

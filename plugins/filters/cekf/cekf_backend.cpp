@@ -99,7 +99,9 @@ std::vector<Index> CekfBackend::state_indices(const Level& level, const std::vec
 }
 
 void CekfBackend::maybe_freeze() {
-  if (visible_points() >= options_.visible_map_max_points) start_new_visible_map();
+  const int limit = levels_.size() == 1 ? std::max(options_.visible_map_max_points, options_.plain_map_max_points)
+                                        : options_.visible_map_max_points;
+  if (visible_points() >= limit) start_new_visible_map();
 }
 
 void CekfBackend::start_new_visible_map() {

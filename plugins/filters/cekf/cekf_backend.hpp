@@ -33,6 +33,14 @@ namespace wallslam::filters {
 
 struct CekfOptions {
   int visible_map_max_points = 80;  // freeze the visible map beyond this many points
+  // While the visible map is the whole map (nothing frozen yet), it is a
+  // plain EKF and is frozen only beyond this many points, if more than the
+  // above. Compression pays only once the map outside the visible map is
+  // large: each update of a compressed visible map also updates Phi and
+  // Psi (Psi in long double), about three times the work of the
+  // covariance alone, and every point seen again is moved up. 0: the
+  // paper's filter, compressed from the first visible map on.
+  int plain_map_max_points = 0;
   int max_chain_depth = 12;         // local maps below the visible map before the oldest two are merged
   // Multiply-adds of that merge done per prediction, so that no step pays
   // for all of it (0: the whole merge in the step that needs it).

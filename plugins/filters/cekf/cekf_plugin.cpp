@@ -7,10 +7,16 @@
 
 namespace wallslam::filters {
 
-// The compressed filter's own parameters; the defaults are the backend's.
+// The compressed filter's own parameters; the defaults are the backend's,
+// but for the plain map's size (the backend's is the paper's filter).
 struct CekfNodeOptions {
   // Two points per wall, the shared corners notwithstanding.
   int visible_map_max_walls = CekfOptions{}.visible_map_max_points / 2;
+  // About where a plain EKF of the whole map costs as much per scan as
+  // the compressed filter (mock town rawlog drive, SLAM stage: the plain
+  // map of 171 points 1.3 s, compressed from the start 3.1 s; the EKF's
+  // cost grows as the square of the map, so they meet near 120 walls).
+  int plain_map_max_walls = 100;
   int max_chain_depth = CekfOptions{}.max_chain_depth;
   double merge_work_per_step = CekfOptions{}.merge_work_per_step;
   bool merge_in_background = CekfOptions{}.merge_in_background;
@@ -22,6 +28,7 @@ struct CekfNodeOptions {
   CekfOptions backend() const {
     CekfOptions o;
     o.visible_map_max_points = 2 * visible_map_max_walls;
+    o.plain_map_max_points = 2 * plain_map_max_walls;
     o.max_chain_depth = max_chain_depth;
     o.merge_work_per_step = merge_work_per_step;
     o.merge_in_background = merge_in_background;
@@ -39,6 +46,10 @@ const core::ParamTable<CekfNodeOptions>& cekf_params() {
           .add("visible_map_max_walls", &C::visible_map_max_walls, "walls",
                "Begin a new visible map when it holds this many walls' points")
           .range(1, 1e5)
+          .add("plain_map_max_walls", &C::plain_map_max_walls, "walls",
+               "Until the first visible map holds this many walls' points, it is a plain EKF of the whole map, "
+               "frozen only then (0: compressed from the start)")
+          .range(0, 1e5)
           .add("max_chain_depth", &C::max_chain_depth, "maps",
                "Local maps below the visible map before the oldest two are merged")
           .range(1, 1000)
