@@ -58,7 +58,22 @@ struct Instance {
   std::unique_ptr<Node> node;
   SourceNode* source = nullptr;
   bool finished = false;
+  // Its finish() handed to its own thread, and whether it has run there.
+  bool finishing_beside = false;
+  std::shared_ptr<std::atomic<bool>> finished_beside;
 };
+
+// Whether every node of `nodes` that publishes on a channel `i` subscribes
+// to has finished: then no message will reach `i` any more.
+bool inputs_finished(const Instance& i, const std::vector<Instance>& nodes) {
+  for (const auto& [port, channel] : i.plan->wiring.subscribes)
+    for (const auto& other : nodes) {
+      if (&other == &i || other.finished) continue;
+      for (const auto& [out_port, out_channel] : other.plan->wiring.publishes)
+        if (out_channel == channel) return false;
+    }
+  return true;
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -491,6 +506,47 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
       }
   };
 
+  // A node on a thread of its own publishes nothing: its finish() (an
+  // OctoMap's is dear) may run there, beside the finish of the nodes after
+  // it, once every node that sends it messages has finished. Its outputs
+  // are its own and the same bytes. A handler's failure still leaves it its
+  // finish(), on this thread at the end.
+  const auto finish_ready_beside = [&] {
+    for (auto& i : nodes) {
+      if (i.finished || i.source || !inputs_finished(i, nodes)) continue;
+      auto ran = std::make_shared<std::atomic<bool>>(false);
+      Node* node = i.node.get();
+      try {
+        if (!i.context->post_to_own_thread([node, ran] {
+              node->finish();
+              *ran = true;
+            }))
+          continue;
+      } catch (const std::exception&) {
+        if (!failure) failure = std::current_exception();
+      }
+      i.finished = true;
+      i.finishing_beside = true;
+      i.finished_beside = ran;
+    }
+  };
+  const auto wait_beside = [&] {
+    for (auto& i : nodes) {
+      if (!i.finishing_beside) continue;
+      try {
+        i.context->drain_own_thread();
+      } catch (const std::exception&) {
+        if (!failure) failure = std::current_exception();
+      }
+      if (*i.finished_beside) continue;
+      try {
+        i.node->finish();
+      } catch (const std::exception&) {
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+
   std::unique_ptr<SplitCoordinator> split;
   const bool partial = nodes.size() < plan.nodes.size();
   if (partial) {
@@ -571,11 +627,13 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
       finish_node(np.name);
       if (drive_finish) split->sync();
       else bus.drain();
+      if (!split) finish_ready_beside();
     } catch (const std::exception&) {
       if (!failure) failure = std::current_exception();
       if (split) peers_lost = true;
     }
   }
+  wait_beside();
   if (split && split->driver()) {
     std::string reason = interrupt_flag() ? "interrupted" : "";
     if (failure) {

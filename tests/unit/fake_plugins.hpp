@@ -2,6 +2,7 @@
 // Small in-process plugins for testing the registry, pipelines and runner
 // without loading shared libraries.
 
+#include <thread>
 #include <vector>
 
 #include "wallslam/registry.hpp"
@@ -92,7 +93,15 @@ class Recorder : public core::Node {
       log().push_back("scan " + std::to_string(s.seq));
     });
   }
-  void finish() override { log().push_back("finish"); }
+  void finish() override {
+    log().push_back("finish");
+    finish_thread() = std::this_thread::get_id();
+  }
+  // The thread the last finish() ran on.
+  static std::thread::id& finish_thread() {
+    static std::thread::id id;
+    return id;
+  }
 };
 
 inline core::Registry fake_registry() {

@@ -81,14 +81,14 @@ TEST(Bus, BadTransportIsAnInputError) {
 
 namespace {
 
-PipelinePlan fake_plan(const std::filesystem::path& out) {
+PipelinePlan fake_plan(const std::filesystem::path& out, const std::vector<Override>& overrides = {}) {
   static Registry registry = wallslam::test::fake_registry();
   wallslam::test::write_file(out / "p.yaml", R"(nodes:
   - { name: source, plugin: counting_source, params: { count: 3 }, publishes: { scan: SCAN } }
   - { name: relay, plugin: relay, subscribes: { scan: SCAN }, publishes: { pose: POSE } }
   - { name: sink, plugin: recorder, subscribes: { pose: POSE, scan: SCAN } }
 )");
-  return validate_pipeline(load_pipeline(out / "p.yaml", Variables()), registry);
+  return validate_pipeline(load_pipeline(out / "p.yaml", Variables(), overrides), registry);
 }
 
 }  // namespace
@@ -107,6 +107,27 @@ TEST(Runner, MemqRunHandlesEveryCascadeBeforeTheNextSourceStep) {
                                       "scan 2", "pose 2.0", "pose 2.1", "finish"}));
   EXPECT_TRUE(std::filesystem::exists(dir / "metrics.json"));
   EXPECT_DOUBLE_EQ(utime_to_seconds(report.last_utime - report.first_utime), 0.2);
+}
+
+TEST(Runner, ASinkOnAThreadOfItsOwnFinishesThereAfterEveryMessageItsInputsSent) {
+  TempDir dir("runner_finish_beside");
+  Recorder::log().clear();
+  RunOptions options;
+  options.output_dir = dir.path();
+  // The sink's inputs are the source's and the relay's: once the relay has
+  // finished, the sink's finish goes to the sink's own thread, behind the
+  // messages it has been handed.
+  run_pipeline(fake_plan(dir.path(), {Override::parse("sink.thread=true")}), options);
+  EXPECT_NE(Recorder::finish_thread(), std::this_thread::get_id());
+  EXPECT_EQ(Recorder::log(),
+            (std::vector<std::string>{"scan 0", "pose 0.0", "pose 0.1", "scan 1", "pose 1.0", "pose 1.1",
+                                      "scan 2", "pose 2.0", "pose 2.1", "finish"}));
+  // Inline, the same, on this thread.
+  Recorder::log().clear();
+  options.output_dir = dir / "inline";
+  run_pipeline(fake_plan(dir.path()), options);
+  EXPECT_EQ(Recorder::finish_thread(), std::this_thread::get_id());
+  EXPECT_EQ(Recorder::log().size(), 10u);
 }
 
 TEST(Runner, SameInputSameLogAndMetricsWithoutTiming) {

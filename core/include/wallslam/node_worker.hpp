@@ -5,7 +5,8 @@
 // that publish nothing (sinks such as the OctoMap builder): what they
 // compute reaches no other node, so their outputs are those of a run
 // without the thread, byte for byte, and only their work overlaps the
-// rest of the pipeline's.
+// rest of the pipeline's. The runner hands such a node its finish() too,
+// once every node that sends it messages has finished (runner.cpp).
 //
 // The queue is bounded: when the node falls behind by `capacity` messages
 // the bus waits for it, so memory stays bounded too. A handler's exception

@@ -202,6 +202,13 @@ class NodeContext {
   void drain_own_thread() {
     if (worker_) worker_->drain();
   }
+  // Runs `job` on the node's thread after what it has been handed so far
+  // (false: no thread of its own); throws what a handler threw before.
+  bool post_to_own_thread(std::function<void()> job) {
+    if (!worker_) return false;
+    worker_->post(std::move(job));
+    return true;
+  }
   // Ends the thread, leaving undone what it has not begun.
   void stop_own_thread() { worker_.reset(); }
 
