@@ -14,6 +14,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "scan_cells.hpp"
 #include "wallslam/canvas/figure.hpp"
 #include "wallslam/geometry/tilt.hpp"
 #include "wallslam/io/atomic_file.hpp"
@@ -98,9 +99,14 @@ class OctomapBuilder : public Node {
       const Eigen::Vector3d p = body * (mount * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0) + mount_at) + body_at;
       cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
     }
-    tree_.insertPointCloud(cloud, octomap::point3d(static_cast<float>(origin.x()), static_cast<float>(origin.y()),
-                                                   static_cast<float>(origin.z())),
-                           max_range_, /*lazy_eval=*/true);
+    // As tree_.insertPointCloud(cloud, origin, max_range_, lazy_eval = true)
+    // would, the same tree, without its hash sets (scan_cells.hpp).
+    cells_.compute(tree_, cloud,
+                   octomap::point3d(static_cast<float>(origin.x()), static_cast<float>(origin.y()),
+                                    static_cast<float>(origin.z())),
+                   max_range_);
+    for (const octomap::OcTreeKey& key : cells_.free_cells()) tree_.updateNode(key, false, /*lazy_eval=*/true);
+    for (const octomap::OcTreeKey& key : cells_.occupied_cells()) tree_.updateNode(key, true, /*lazy_eval=*/true);
     ++inserted_;
   }
 
@@ -160,6 +166,7 @@ class OctomapBuilder : public Node {
 
   NodeContext& ctx_;
   octomap::OcTree tree_;
+  ScanCells cells_;
   std::map<int64_t, msgs::laser_scan_t> scans_;
   double max_range_ = 30, height_ = 0;
   int64_t every_ = 1, seen_ = 0, inserted_ = 0;
