@@ -58,8 +58,7 @@ struct Instance {
   std::unique_ptr<Node> node;
   SourceNode* source = nullptr;
   bool finished = false;
-  // Its finish() handed to its own thread, and whether it has run there.
-  bool finishing_beside = false;
+  // Set when its finish() was handed to its own thread: whether it has run there.
   std::shared_ptr<std::atomic<bool>> finished_beside;
 };
 
@@ -526,13 +525,12 @@ RunReport run_pipeline(const PipelinePlan& plan, const RunOptions& options) {
         if (!failure) failure = std::current_exception();
       }
       i.finished = true;
-      i.finishing_beside = true;
       i.finished_beside = ran;
     }
   };
   const auto wait_beside = [&] {
     for (auto& i : nodes) {
-      if (!i.finishing_beside) continue;
+      if (!i.finished_beside) continue;
       try {
         i.context->drain_own_thread();
       } catch (const std::exception&) {

@@ -16,24 +16,6 @@ std::optional<Eigen::Index> negative_variance(const Eigen::MatrixXd& p, const st
   return std::nullopt;
 }
 
-void symmetrize(Eigen::MatrixXd& m) {
-  // Tile by tile, so that both the tile and its mirror stay in cache (a
-  // plain double loop walks one of them across rows: a cache miss per
-  // element on large maps).
-  constexpr Eigen::Index kTile = 64;
-  const Eigen::Index n = m.rows();
-  for (Eigen::Index j0 = 0; j0 < n; j0 += kTile)
-    for (Eigen::Index i0 = 0; i0 <= j0; i0 += kTile) {
-      const Eigen::Index j1 = std::min(n, j0 + kTile), i1 = std::min(n, i0 + kTile);
-      for (Eigen::Index j = j0; j < j1; ++j)
-        for (Eigen::Index i = i0; i < std::min(i1, j); ++i) {
-          const double v = 0.5 * (m(i, j) + m(j, i));
-          m(i, j) = v;
-          m(j, i) = v;
-        }
-    }
-}
-
 namespace {
 
 // p <- p - w pht', made symmetric, with m (the columns of w and pht) fixed
@@ -51,9 +33,10 @@ void subtract_symmetric_m(Eigen::MatrixXd& p, const Eigen::MatrixXd& wt, const E
     for (Eigen::Index k = 0; k < m; ++k) acc += w[i * m + k] * q[j * m + k];
     return acc;
   };
-  // Tile by tile, as symmetrize: an element and its mirror are read and
-  // written once, instead of once by the product and once more to
-  // symmetrize.
+  // Tile by tile, so that both a tile and its mirror stay in cache (a plain
+  // double loop walks one of them across rows: a cache miss per element on
+  // large maps); an element and its mirror are read and written once,
+  // instead of once by the product and once more to symmetrise.
   constexpr Eigen::Index kTile = 64;
   const Eigen::Index n = p.rows();
   for (Eigen::Index j0 = 0; j0 < n; j0 += kTile)
@@ -72,6 +55,13 @@ void subtract_symmetric_m(Eigen::MatrixXd& p, const Eigen::MatrixXd& wt, const E
 }
 
 }  // namespace
+
+void symmetrize(Eigen::MatrixXd& m) {
+  // The update with nothing to subtract: each entry and its mirror become
+  // their mean, the diagonal stays.
+  const Eigen::MatrixXd none(0, m.rows());  // the factors transposed, m = 0
+  subtract_symmetric_m<0>(m, none, none);
+}
 
 void subtract_symmetric(Eigen::MatrixXd& p, const Eigen::MatrixXd& w, const Eigen::MatrixXd& pht) {
   const Eigen::MatrixXd wt = w.transpose(), ptt = pht.transpose();
