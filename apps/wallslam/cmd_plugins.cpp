@@ -76,6 +76,8 @@ nlohmann::ordered_json to_json(const core::RegisteredPlugin& p) {
 
 int run(const PluginsArgs& a) {
   const core::Registry registry = load_registry();
+  if (!a.paths) registry.plugins();  // every library, and its warnings, before the list
+  warn_plugin_errors(registry);
   if (a.paths) {
     for (const auto& d : registry.default_locations()) std::cout << d.string() << "\n";
     return kExitOk;

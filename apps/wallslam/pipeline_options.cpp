@@ -32,7 +32,19 @@ std::vector<core::Override> PipelineOptions::overrides() const {
   return out;
 }
 
+namespace {
+
+// The libraries that failed to load once the lookups are done, also when
+// they end in an error (an unknown plugin may be one whose library failed).
+struct PluginLoadWarnings {
+  const core::Registry& registry;
+  ~PluginLoadWarnings() { warn_plugin_errors(registry); }
+};
+
+}  // namespace
+
 core::PipelinePlan PipelineOptions::load(const core::Registry& registry) const {
+  const PluginLoadWarnings warnings{registry};
   const core::PipelineConfig config = core::load_pipeline(file, variables(), overrides());
   core::PipelinePlan plan = core::validate_pipeline(config, registry);
   for (const auto& note : plan.notes) std::cerr << "wallslam: note: " << note << "\n";
@@ -41,9 +53,12 @@ core::PipelinePlan PipelineOptions::load(const core::Registry& registry) const {
 
 core::Registry load_registry() {
   core::Registry registry;
-  registry.load_default_locations();
-  for (const auto& e : registry.errors()) std::cerr << "wallslam: warning: plugin not loaded: " << e << "\n";
+  registry.load_on_demand();
   return registry;
+}
+
+void warn_plugin_errors(const core::Registry& registry) {
+  for (const auto& e : registry.errors()) std::cerr << "wallslam: warning: plugin not loaded: " << e << "\n";
 }
 
 }  // namespace wallslam::app

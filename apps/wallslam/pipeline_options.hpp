@@ -24,8 +24,10 @@ struct PipelineOptions {
   core::PipelinePlan load(const core::Registry& registry) const;
 };
 
-// The registry with every plugin from the default locations; load problems
-// are printed as warnings.
+// The plugin search path, each library loaded when the pipeline (or the
+// command) first names one of its plugins.
 core::Registry load_registry();
+// Warns of the libraries that failed to load so far.
+void warn_plugin_errors(const core::Registry& registry);
 
 }  // namespace wallslam::app

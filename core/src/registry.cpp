@@ -28,10 +28,22 @@ void Registry::add(PluginSpec spec, NodeFactory factory) {
 
 const RegisteredPlugin* Registry::find(const std::string& name) const {
   auto it = plugins_.find(name);
+  if (it != plugins_.end() || !on_demand_ || all_loaded_) return it == plugins_.end() ? nullptr : &it->second;
+  for (const auto& dir : default_locations()) {
+    const fs::path file = dir / ("wallslam_plugin_" + name + ".so");
+    std::error_code ec;
+    if (fs::is_regular_file(file, ec)) {
+      load_file(file);
+      break;
+    }
+  }
+  if (!plugins_.count(name)) load_all();
+  it = plugins_.find(name);
   return it == plugins_.end() ? nullptr : &it->second;
 }
 
 std::vector<const RegisteredPlugin*> Registry::plugins() const {
+  if (on_demand_) load_all();
   std::vector<const RegisteredPlugin*> out;
   for (const auto& [name, p] : plugins_) out.push_back(&p);
   std::stable_sort(out.begin(), out.end(), [](const auto* a, const auto* b) {
@@ -42,6 +54,7 @@ std::vector<const RegisteredPlugin*> Registry::plugins() const {
 }
 
 std::vector<std::string> Registry::names() const {
+  if (on_demand_) load_all();
   std::vector<std::string> out;
   for (const auto& [name, p] : plugins_) out.push_back(name);
   return out;
@@ -58,31 +71,41 @@ int Registry::load_directory(const fs::path& dir) {
   }
   std::sort(files.begin(), files.end());
   int loaded = 0;
-  using RegisterFn = int (*)(Registry&, int);
-  for (const auto& file : files) {
-    // Libraries stay loaded for the life of the process: nodes, specs and
-    // factories all live in them.
-    void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (!handle) {
-      errors_.push_back(file.string() + ": " + dlerror());
-      continue;
-    }
-    auto fn = reinterpret_cast<RegisterFn>(dlsym(handle, "wallslam_plugin_register"));
-    if (!fn) {
-      errors_.push_back(file.string() + ": no wallslam_plugin_register entry");
-      continue;
-    }
-    loading_library_ = file.string();
-    const int rc = fn(*this, kPluginAbiVersion);
-    loading_library_.clear();
-    if (rc != 0) {
-      errors_.push_back(file.string() + ": built for another plugin API version (this is " +
-                        std::to_string(kPluginAbiVersion) + ")");
-      continue;
-    }
-    ++loaded;
-  }
+  for (const auto& file : files) loaded += load_file(file) ? 1 : 0;
   return loaded;
+}
+
+bool Registry::load_file(const fs::path& file) const {
+  if (!loaded_files_.insert(file.lexically_normal()).second) return true;  // loaded before
+  // Libraries stay loaded for the life of the process: nodes, specs and
+  // factories all live in them.
+  void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    errors_.push_back(file.string() + ": " + dlerror());
+    return false;
+  }
+  using RegisterFn = int (*)(Registry&, int);
+  auto fn = reinterpret_cast<RegisterFn>(dlsym(handle, "wallslam_plugin_register"));
+  if (!fn) {
+    errors_.push_back(file.string() + ": no wallslam_plugin_register entry");
+    return false;
+  }
+  loading_library_ = file.string();
+  // Registering adds plugins: the one state a lookup may change.
+  const int rc = fn(const_cast<Registry&>(*this), kPluginAbiVersion);
+  loading_library_.clear();
+  if (rc != 0) {
+    errors_.push_back(file.string() + ": built for another plugin API version (this is " +
+                      std::to_string(kPluginAbiVersion) + ")");
+    return false;
+  }
+  return true;
+}
+
+void Registry::load_all() const {
+  if (all_loaded_) return;
+  all_loaded_ = true;
+  for (const auto& dir : default_locations()) const_cast<Registry&>(*this).load_directory(dir);
 }
 
 fs::path executable_dir() {
@@ -106,7 +129,10 @@ std::vector<fs::path> Registry::default_locations() const {
 }
 
 void Registry::load_default_locations() {
-  for (const auto& dir : default_locations()) load_directory(dir);
+  on_demand_ = false;
+  load_all();
 }
+
+void Registry::load_on_demand() { on_demand_ = true; }
 
 }  // namespace wallslam::core

@@ -36,6 +36,36 @@ TEST(Registry, LoadsThePluginLibrariesOfTheBuild) {
   EXPECT_EQ(r.find("rawlog_player")->spec.kind, PluginKind::Source);
 }
 
+TEST(Registry, OnDemandLoadsOnlyTheLibraryOfAPluginAskedFor) {
+  Registry r;
+  r.load_on_demand();
+  EXPECT_EQ(r.libraries_loaded(), 0u);
+  const RegisteredPlugin* p = r.find("cekf");
+  ASSERT_TRUE(p);
+  EXPECT_NE(p->library.find("wallslam_plugin_cekf.so"), std::string::npos);
+  EXPECT_EQ(r.libraries_loaded(), 1u);
+  // Asked again: no library more.
+  EXPECT_EQ(r.find("cekf"), p);
+  EXPECT_EQ(r.libraries_loaded(), 1u);
+  // A name no library is named after: every library, then nothing found.
+  EXPECT_EQ(r.find("no_such_plugin"), nullptr);
+  EXPECT_GE(r.libraries_loaded(), 10u);
+  EXPECT_TRUE(r.errors().empty()) << r.errors().front();
+  // The same plugins as loading everything at once.
+  Registry all;
+  all.load_default_locations();
+  EXPECT_EQ(r.names(), all.names());
+}
+
+TEST(Registry, OnDemandListsEveryPlugin) {
+  Registry r;
+  r.load_on_demand();
+  Registry all;
+  all.load_default_locations();
+  EXPECT_EQ(r.plugins().size(), all.plugins().size());
+  EXPECT_GE(r.names().size(), 10u);
+}
+
 TEST(Registry, DefaultLocationsStartWithThePluginPathVariable) {
   setenv("WALLSLAM_PLUGIN_PATH", "/nonexistent/a:/nonexistent/b", 1);
   Registry r;
