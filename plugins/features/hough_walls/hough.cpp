@@ -18,6 +18,16 @@ RangeWeightedHough::RangeWeightedHough(HoughOptions options) : options_(options)
   }
 }
 
+const std::vector<RangeWeightedHough::Voter>& RangeWeightedHough::gather(const ScanPoints& scan,
+                                                                           const std::vector<int>& points) {
+  voters_.clear();
+  for (int idx : points) {
+    const ScanPoint& p = scan.beams[static_cast<std::size_t>(idx)];
+    voters_.push_back({p.h.x(), p.h.y(), static_cast<float>(p.weight)});
+  }
+  return voters_;
+}
+
 std::optional<HoughPeak> RangeWeightedHough::strongest(const ScanPoints& scan, const std::vector<int>& points) {
   if (points.size() < 2) return std::nullopt;
   const int half = options_.coarse_rho_bins;  // bins on each side of zero
@@ -28,10 +38,9 @@ std::optional<HoughPeak> RangeWeightedHough::strongest(const ScanPoints& scan, c
   // straddling a bin boundary is not split in two.
   float best = 0;
   int best_a = -1, best_r = -1;
-  for (int idx : points) {
-    const ScanPoint& p = scan.beams[static_cast<std::size_t>(idx)];
-    const float w = static_cast<float>(p.weight);
-    const double x = p.h.x(), y = p.h.y();
+  for (const Voter& v : gather(scan, points)) {
+    const float w = v.weight;
+    const double x = v.x, y = v.y;
     for (int a = 0; a < coarse_alphas_; ++a) {
       const double shifted = (x * coarse_cos_[a] + y * coarse_sin_[a]) * rho_scale + half;
       if (shifted < 0) continue;
@@ -101,16 +110,16 @@ std::optional<HoughPeak> RangeWeightedHough::fine_pass(const ScanPoints& scan, c
   float best = 0;
   int best_a = -1, best_r = -1;
   const double alpha0 = alpha_center - (na / 2) * step;
+  const std::vector<Voter>& voters = gather(scan, points);
   for (int a = 0; a < na; ++a) {
     const double alpha = alpha0 + a * step;
     const double c = std::cos(alpha), s = std::sin(alpha);
-    for (int idx : points) {
-      const ScanPoint& p = scan.beams[static_cast<std::size_t>(idx)];
-      const double rho = p.h.x() * c + p.h.y() * s;
+    for (const Voter& v : voters) {
+      const double rho = v.x * c + v.y * s;
       if (rho < rho_lo || rho >= rho_hi) continue;
       const int r = std::min(nr - 1, static_cast<int>((rho - rho_lo) / rho_bin));
       float& cell = accumulator_[static_cast<std::size_t>(a) * nr + r];
-      cell += static_cast<float>(p.weight);
+      cell += v.weight;
       if (cell > best) {
         best = cell;
         best_a = a;

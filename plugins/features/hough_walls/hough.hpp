@@ -43,11 +43,20 @@ class RangeWeightedHough {
   std::optional<HoughPeak> fine_pass(const ScanPoints& scan, const std::vector<int>& points, double alpha_center,
                                      double alpha_half, double rho_lo, double rho_hi);
 
+  // A point's coordinates and vote, side by side: the passes read them once
+  // per angle, and a whole ScanPoint is twelve times their size.
+  struct Voter {
+    double x, y;
+    float weight;
+  };
+  const std::vector<Voter>& gather(const ScanPoints& scan, const std::vector<int>& points);
+
   HoughOptions options_;
   int coarse_alphas_;
   std::vector<double> coarse_cos_, coarse_sin_;
   std::vector<float> accumulator_;
   std::vector<int> near_;
+  std::vector<Voter> voters_;
 };
 
 }  // namespace wallslam::features

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "wallslam/geometry/angles.hpp"
 #include "wallslam/geometry/polygon.hpp"
@@ -97,15 +98,22 @@ std::vector<WallExtractor::Expected> WallExtractor::imaginary_scan(const ScanPoi
       }
     }
   }
+  // Each wall's first and last beam and how many it is nearest on, in one
+  // pass over the beams.
+  struct Seen {
+    int first = -1, last = -1, count = 0;
+  };
+  std::vector<Seen> seen(walls.size());
+  for (int b = 0; b < n; ++b)
+    if (const int k = nearest[static_cast<std::size_t>(b)]; k >= 0) {
+      Seen& s = seen[static_cast<std::size_t>(k)];
+      if (s.first < 0) s.first = b;
+      s.last = b;
+      ++s.count;
+    }
   std::vector<Expected> out;
   for (std::size_t k = 0; k < walls.size(); ++k) {
-    int first = -1, last = -1, count = 0;
-    for (int b = 0; b < n; ++b)
-      if (nearest[static_cast<std::size_t>(b)] == static_cast<int>(k)) {
-        if (first < 0) first = b;
-        last = b;
-        ++count;
-      }
+    const auto [first, last, count] = seen[k];
     if (count < options_.min_observed_points) continue;
     const Vec2 a = walls[k].seg.a, c = walls[k].seg.b;
     const Vec2 d = c - a;
@@ -240,25 +248,26 @@ std::vector<WallFeature> WallExtractor::extract(const ScanPoints& scan, const Po
     f.new_wall = t.map_id < 0 && stable_in_world(t);
     t.missed = 0;
     track_of.push_back(next.size());
-    next.push_back(t);
-    found.push_back(f);
+    next.push_back(std::move(t));
+    found.push_back(std::move(f));
   };
 
-  // 1. Tracked walls, moved by the predicted motion.
-  for (Track t : tracks_) {
+  // 1. Tracked walls, moved by the predicted motion (taken from tracks_,
+  // which `next` replaces).
+  for (Track& t : tracks_) {
     const Line expected = transform_line(t.line, prev_in_cur);
     auto f = search_near(scan, expected, t.first_beam, t.last_beam, options_.track_rho_window,
                          options_.track_alpha_window);
     if (f) {
       f->origin = Origin::Tracked;
-      keep(*f, t);
+      keep(*f, std::move(t));
     } else if (++t.missed <= options_.max_missed) {
       t.line = expected;  // carried forward unseen; confirmation starts over
       t.world.clear();
       t.from.clear();
       t.passed.clear();
       t.seen = 0;
-      next.push_back(t);
+      next.push_back(std::move(t));
     }
   }
 
@@ -297,7 +306,7 @@ std::vector<WallFeature> WallExtractor::extract(const ScanPoints& scan, const Po
       f->origin = Origin::Map;
       Track t(next_track_++);
       t.map_id = e.map_id;
-      keep(*f, t);
+      keep(*f, std::move(t));
     }
   }
 
