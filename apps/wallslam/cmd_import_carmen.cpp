@@ -13,6 +13,7 @@
 
 #include "carmen_import.hpp"
 #include "commands.hpp"
+#include "laser_mount.hpp"
 #include "wallslam/io/atomic_file.hpp"
 #include "wallslam/io/json_text.hpp"
 #include "wallslam/io/tum.hpp"
@@ -29,6 +30,7 @@ struct ImportOptions {
   std::string log, out, gt, noise = "none";
   uint64_t seed = 1;
   double laser_height = 0.4;
+  std::string laser_mount;  // "X,Y,YAW_DEG", or empty: the log's
   std::optional<double> rate;
   std::optional<double> max_range;
 };
@@ -63,6 +65,7 @@ void write_reference(const std::filesystem::path& file, const std::vector<carmen
 int run_import(const ImportOptions& o) {
   carmen::ImportSettings settings;
   settings.read.laser_height = o.laser_height;
+  carmen::apply_laser_mount(o.laser_mount, settings.read, "--laser-mount");
   settings.read.max_range = o.max_range;
   settings.timing.rate_hz = o.rate;
   settings.noise = carmen::parse_odometry_noise(o.noise);
@@ -77,6 +80,7 @@ int run_import(const ImportOptions& o) {
   j["log"] = o.log;
   j["rawlog"] = o.out;
   j["laser_height_m"] = o.laser_height;
+  if (!o.laser_mount.empty()) j["laser_mount"] = o.laser_mount;
   j["odometry_noise"] = carmen::to_string(settings.noise);
   j["seed"] = o.seed;
   j["repairs"] = report.to_json();
@@ -109,6 +113,9 @@ CommandFn add_import_carmen_command(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Seed of the odometry noise");
   cmd->add_option("--laser-height", o->laser_height, "Height of the laser above the ground (m; logs never say)")
       ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--laser-mount", o->laser_mount,
+                  "X,Y,YAW_DEG: the front laser's place on the robot (m forward, m left, degrees), over what the "
+                  "log says (DP-SLAM logs say nothing: the centre)");
   cmd->add_option("--rate", *rate, "Scans per second: times from record order at this rate (for broken times)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--max-range", *max_range, "Max range of every laser (m), over what the log says")

@@ -39,6 +39,12 @@ int printed_decimals(std::string_view text) {
 
 }  // namespace
 
+std::string_view trim_blanks(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
 std::optional<double> parse_number(std::string_view text) {
   // from_chars takes no leading '+', which printf-style writers may emit.
   if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);

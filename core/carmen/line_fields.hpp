@@ -14,6 +14,9 @@
 
 namespace wallslam::carmen {
 
+// The text without the blanks (spaces, tabs) at either end.
+std::string_view trim_blanks(std::string_view s);
+
 // The number a whole field spells (strtod syntax, "inf"/"nan" included), or
 // nullopt when any of it is not part of a number.
 std::optional<double> parse_number(std::string_view text);

@@ -21,12 +21,6 @@ constexpr const char* kExpected =
   throw core::InputError(core::SourceLocation(kFlag), problem);
 }
 
-std::string_view trimmed(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
-
 double* coefficient(OdometryNoise& noise, std::string_view key) {
   if (key == "d") return &noise.d;
   if (key == "l") return &noise.l;
@@ -38,8 +32,8 @@ double* coefficient(OdometryNoise& noise, std::string_view key) {
 void parse_pair(std::string_view pair, OdometryNoise& noise, std::string& seen) {
   const auto eq = pair.find('=');
   if (eq == std::string_view::npos) fail("'" + std::string(pair) + "' is not key=value; " + kExpected);
-  const std::string_view key = trimmed(pair.substr(0, eq));
-  const std::string_view text = trimmed(pair.substr(eq + 1));
+  const std::string_view key = trim_blanks(pair.substr(0, eq));
+  const std::string_view text = trim_blanks(pair.substr(eq + 1));
   double* target = coefficient(noise, key);
   if (!target) fail("unknown key '" + std::string(key) + "'; " + kExpected);
   std::string marker(1, ',');  // appended: GCC 12 warns (falsely) on "," + string
@@ -57,7 +51,7 @@ void parse_pair(std::string_view pair, OdometryNoise& noise, std::string& seen) 
 }  // namespace
 
 OdometryNoise parse_odometry_noise(std::string_view spec) {
-  spec = trimmed(spec);
+  spec = trim_blanks(spec);
   OdometryNoise noise;
   if (spec == "standard") return noise;
   if (spec == "none") {
@@ -68,10 +62,10 @@ OdometryNoise parse_odometry_noise(std::string_view spec) {
   std::string seen;
   while (!spec.empty()) {
     const auto comma = spec.find(',');
-    parse_pair(trimmed(spec.substr(0, comma)), noise, seen);
+    parse_pair(trim_blanks(spec.substr(0, comma)), noise, seen);
     if (comma == std::string_view::npos) break;
     spec.remove_prefix(comma + 1);
-    if (trimmed(spec).empty()) fail(std::string("trailing comma; ") + kExpected);
+    if (trim_blanks(spec).empty()) fail(std::string("trailing comma; ") + kExpected);
   }
   return noise;
 }

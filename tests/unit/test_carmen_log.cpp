@@ -17,6 +17,7 @@
 
 #include "carmen_log.hpp"
 #include "carmen_timeline.hpp"
+#include "laser_mount.hpp"
 #include "odometry_noise.hpp"
 #include "wallslam/clock.hpp"
 #include "wallslam/error.hpp"
@@ -241,6 +242,47 @@ TEST_F(CarmenLog, FrontMountComesFromParamsAndOptions) {
   EXPECT_DOUBLE_EQ(o.sensor_offset.x, 0.5);
   EXPECT_DOUBLE_EQ(o.sensor_offset.y, -0.1);
   EXPECT_DOUBLE_EQ(o.sensor_offset.yaw, 0.0);
+}
+
+TEST_F(CarmenLog, ALaserMountGivenByTheUserPlacesADpSlamLaser) {
+  // DP-SLAM logs say nothing of the mount: the laser is at the centre
+  // unless the user says where it is.
+  const auto p = write("loop.log", "Odometry 0 0 0\nLaser 3 1 1 1\n");
+  EXPECT_DOUBLE_EQ(only_scan(p).sensor_offset.x, 0.0);
+  CarmenReadOptions options;
+  options.laser_height = 0.3;
+  apply_laser_mount(" 0.4, -0.1 ,90", options, "--laser-mount");
+  const auto s = only_scan(p, options);
+  EXPECT_DOUBLE_EQ(s.sensor_offset.x, 0.4);
+  EXPECT_DOUBLE_EQ(s.sensor_offset.y, -0.1);
+  EXPECT_DOUBLE_EQ(s.sensor_offset.z, 0.3);
+  EXPECT_NEAR(s.sensor_offset.yaw, kPi / 2, 1e-12);
+  // Empty: the log's mount (PARAMs) stays.
+  CarmenReadOptions untouched;
+  apply_laser_mount("", untouched, "--laser-mount");
+  EXPECT_FALSE(untouched.laser_x || untouched.laser_y || untouched.laser_yaw);
+}
+
+TEST(LaserMount, BadSpecsNameTheFlagAndWhatWasExpected) {
+  const auto error = [](const std::string& spec) {
+    CarmenReadOptions options;
+    try {
+      apply_laser_mount(spec, options, "--laser-mount");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("0.4,0").find("--laser-mount: '0.4,0' has 2 fields, not 3; expected X,Y,YAW_DEG"),
+            std::string::npos)
+      << error("0.4,0");
+  EXPECT_NE(error("0.4,0,0,1").find("has 4 fields"), std::string::npos);
+  EXPECT_NE(error("a,0,0").find("'a' is not a number"), std::string::npos);
+  EXPECT_NE(error("0,nan,0").find("'nan' is not a number"), std::string::npos);
+  EXPECT_NE(error("0,,0").find("'' is not a number"), std::string::npos);
+  EXPECT_NE(error("11,0,0").find("'11' is out of range"), std::string::npos);
+  EXPECT_NE(error("0,0,181").find("'181' is out of range"), std::string::npos);
+  EXPECT_EQ(error("-10,10,-180"), "");
 }
 
 TEST_F(CarmenLog, RearLaserLooksBackwards) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "carmen_import.hpp"
+#include "laser_mount.hpp"
 #include "wallslam/param_table.hpp"
 #include "wallslam/registry.hpp"
 
@@ -18,6 +19,7 @@ struct CarmenPlayerOptions {
   int noise_seed = 1;
   double rate = 0;               // scans/s; 0: the log's times
   double max_range = 0;          // m; 0: the log's, and saturation found from the data
+  std::string laser_mount;       // "X,Y,YAW_DEG"; empty: the log's
 };
 
 const ParamTable<CarmenPlayerOptions>& carmen_player_params() {
@@ -34,7 +36,10 @@ const ParamTable<CarmenPlayerOptions>& carmen_player_params() {
           .add("rate", &O::rate, "Hz", "If > 0: times from record order at this many scans per second")
           .range(0, 1e4)
           .add("max_range", &O::max_range, "m", "If > 0: the max range of every laser, over what the log says")
-          .range(0, 1000);
+          .range(0, 1000)
+          .add("laser_mount", &O::laser_mount, "",
+               "X,Y,YAW_DEG: the front laser's place on the robot (m forward, m left, degrees), over what the log "
+               "says (as import-carmen --laser-mount; empty: the log's)");
   return table;
 }
 
@@ -104,6 +109,7 @@ class CarmenPlayer : public SourceNode {
   static carmen::ImportSettings settings(const CarmenPlayerOptions& o) {
     carmen::ImportSettings s;
     s.read.laser_height = o.laser_height;
+    carmen::apply_laser_mount(o.laser_mount, s.read, "carmen_player laser_mount");
     if (o.max_range > 0) s.read.max_range = o.max_range;
     if (o.rate > 0) s.timing.rate_hz = o.rate;
     s.noise = carmen::parse_odometry_noise(o.odometry_noise);
