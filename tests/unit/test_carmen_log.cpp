@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
@@ -31,6 +32,16 @@ using wallslam::core::kSimulationEpochUtime;
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+
+// The message of the InputError that `parse` throws, empty when it throws none.
+std::string input_error(const std::function<void()>& parse) {
+  try {
+    parse();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return {};
+}
 
 // A fresh folder per test, removed afterwards.
 class CarmenLog : public ::testing::Test {
@@ -266,12 +277,7 @@ TEST_F(CarmenLog, ALaserMountGivenByTheUserPlacesADpSlamLaser) {
 TEST(LaserMount, BadSpecsNameTheFlagAndWhatWasExpected) {
   const auto error = [](const std::string& spec) {
     CarmenReadOptions options;
-    try {
-      apply_laser_mount(spec, options, "--laser-mount");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
+    return input_error([&] { apply_laser_mount(spec, options, "--laser-mount"); });
   };
   EXPECT_NE(error("0.4,0").find("--laser-mount: '0.4,0' has 2 fields, not 3; expected X,Y,YAW_DEG"),
             std::string::npos)
@@ -720,12 +726,7 @@ TEST(OdometryNoise, ParsesTheFlag) {
 
 TEST(OdometryNoise, BadSpecsNameTheFlagAndWhatWasExpected) {
   const auto error = [](const std::string& spec) {
-    try {
-      parse_odometry_noise(spec);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
+    return input_error([&] { parse_odometry_noise(spec); });
   };
   EXPECT_NE(error("x=1").find("--odometry-noise: unknown key 'x'"), std::string::npos) << error("x=1");
   EXPECT_NE(error("x=1").find("theta_per_m"), std::string::npos);
