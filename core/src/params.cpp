@@ -63,6 +63,16 @@ static void check_range(const ParamSpec& spec, double v, const ConfigNode& node,
   }
 }
 
+// The parser's own words, placed at the key that gave the value.
+static void check_syntax(const ParamSpec& spec, const std::string& v, const ConfigNode& node,
+                         const std::string& key_path) {
+  try {
+    spec.check(v);
+  } catch (const InputError& e) {
+    throw InputError(node.location(), key_path + ": " + e.problem());
+  }
+}
+
 ParamValue convert_param(const ParamSpec& spec, const ConfigNode& node,
                          const std::string& key_path) {
   switch (spec.type) {
@@ -88,6 +98,7 @@ ParamValue convert_param(const ParamSpec& spec, const ConfigNode& node,
                                                 join(spec.choices, ", ") +
                                                 did_you_mean(v, spec.choices));
       }
+      if (spec.check) check_syntax(spec, v, node, key_path);
       return v;
     }
     case ParamType::DoubleList: {

@@ -2,6 +2,7 @@
 // Small in-process plugins for testing the registry, pipelines and runner
 // without loading shared libraries.
 
+#include <algorithm>
 #include <thread>
 #include <vector>
 
@@ -50,6 +51,10 @@ class Relay : public core::Node {
     s.param("visible_map_max_walls", 40, "walls", "a parameter with a long name");
     s.choice("mode", "fast", {"fast", "slow"}, "a choice");
     s.param("enabled", true, "", "a flag");
+    s.param("pair", "a,b", "", "two names and a comma between").check([](const std::string& v) {
+      if (std::count(v.begin(), v.end(), ',') != 1)
+        throw core::InputError(core::SourceLocation("pair"), "'" + v + "' is not NAME,NAME");
+    });
     s.subscribes_port<core::msgs::laser_scan_t>("scan", "scans");
     s.subscribes_port<core::msgs::odometry_t>("odometry", "odometry", false);
     s.publishes_port<core::msgs::pose_t>("pose", "poses");

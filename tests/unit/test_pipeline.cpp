@@ -108,6 +108,15 @@ TEST_F(Fixture, MisspelledParameterNamesFileLineAndSuggestion) {
                           "plugin 'relay' (did you mean 'visible_map_max_walls'?)");
 }
 
+TEST_F(Fixture, AStringWithASyntaxOfItsOwnIsParsedByValidation) {
+  EXPECT_EQ(one_error(replace(kGood, "gain: 2.0", "pair: abc")),
+            file() + ":12:13: nodes[1] (slam).params.pair: 'abc' is not NAME,NAME");
+  EXPECT_TRUE(errors(replace(kGood, "gain: 2.0", "pair: x,y")).empty());
+  // From the command line too.
+  EXPECT_EQ(one_error(kGood, {Override::parse("slam.params.pair=a,b,c")}),
+            "command line: --set slam.params.pair=a,b,c: nodes[1] (slam).params.pair: 'a,b,c' is not NAME,NAME");
+}
+
 TEST_F(Fixture, MistypedParameter) {
   EXPECT_EQ(one_error(replace(kGood, "gain: 2.0", "gain: fast")),
             file() + ":12:13: nodes[1] (slam).params.gain: expected a number, got 'fast'");

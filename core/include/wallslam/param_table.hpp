@@ -67,6 +67,9 @@ class ParamTable {
   ParamTable& max(double v) { return refine([=](ParamBuilder& b) { b.max(v); }); }
   ParamTable& range(double lo, double hi) { return refine([=](ParamBuilder& b) { b.range(lo, hi); }); }
   ParamTable& size(std::size_t n) { return refine([=](ParamBuilder& b) { b.size(n); }); }
+  ParamTable& check(std::function<void(const std::string&)> parse) {
+    return refine([=](ParamBuilder& b) { b.check(parse); });
+  }
 
   // Adds every parameter to `spec`, with the struct's defaults.
   void declare(PluginSpec& spec) const {

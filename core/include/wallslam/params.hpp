@@ -3,6 +3,7 @@
 // receives after validation (Params).
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -30,6 +31,10 @@ struct ParamSpec {
   std::optional<double> max;
   std::vector<std::string> choices;  // allowed strings, if non-empty
   std::optional<std::size_t> list_size;  // exact length for lists, if set
+  // For a string with a syntax of its own (a noise model, a mount): parses
+  // the value and throws InputError saying what is wrong, so a bad value is
+  // refused by validation (`--check`), not when the node is built.
+  std::function<void(const std::string&)> check;
 };
 
 // Converts a config value to the declared type, checking range and choices.

@@ -93,6 +93,7 @@ class ParamBuilder {
   ParamBuilder& max(double v) { spec_.max = v; return *this; }
   ParamBuilder& range(double lo, double hi) { spec_.min = lo; spec_.max = hi; return *this; }
   ParamBuilder& size(std::size_t n) { spec_.list_size = n; return *this; }
+  ParamBuilder& check(std::function<void(const std::string&)> parse) { spec_.check = std::move(parse); return *this; }
 
  private:
   ParamSpec& spec_;

@@ -31,6 +31,7 @@ const ParamTable<CarmenPlayerOptions>& carmen_player_params() {
           .range(0, 10)
           .add("odometry_noise", &O::odometry_noise, "",
                "none, standard, or d=..,l=..,theta=..,theta_per_m=.. (as import-carmen --odometry-noise)")
+          .check([](const std::string& spec) { carmen::parse_odometry_noise(spec); })
           .add("noise_seed", &O::noise_seed, "", "Seed of the odometry noise (as import-carmen --seed)")
           .range(0, 4294967295)
           .add("rate", &O::rate, "Hz", "If > 0: times from record order at this many scans per second")
@@ -39,7 +40,11 @@ const ParamTable<CarmenPlayerOptions>& carmen_player_params() {
           .range(0, 1000)
           .add("laser_mount", &O::laser_mount, "",
                "X,Y,YAW_DEG: the front laser's place on the robot (m forward, m left, degrees), over what the log "
-               "says (as import-carmen --laser-mount; empty: the log's)");
+               "says (as import-carmen --laser-mount; empty: the log's)")
+          .check([](const std::string& spec) {
+            carmen::CarmenReadOptions unused;
+            carmen::apply_laser_mount(spec, unused, "laser_mount");
+          });
   return table;
 }
 
