@@ -120,3 +120,52 @@ TEST(RightAngles, AWallFarFromSquareIsNotMeasured) {
   EXPECT_EQ(slam.stats().right_angle_updates, 2);  // the room's own two, no more
   EXPECT_EQ(slam.stats().right_angle_rejections, 0);
 }
+
+namespace {
+
+// The room, then a heading 4 degrees off that the filter is sure of (its
+// sigma 0.1 degree): the odometry's turn alone, with no gyro to check it.
+WallSlam room_with_a_confident_heading_error(bool gyro) {
+  WallSlam slam = square_room();
+  msgs::motion_t m = stay(1200000, 0.001, geometry::deg2rad(0.1));
+  m.dtheta = geometry::deg2rad(4);
+  if (!gyro) m.flags |= msgs::motion_t::FLAG_ODOMETRY_HEADING;
+  slam.predict(m);
+  return slam;
+}
+
+// A tracked line not in the map, seen from where the robot really is.
+msgs::wall_observation_t tracked(const Vec& a, const Vec& b, int track) {
+  msgs::wall_observation_t o = observe(kOrigin, a, b, -1, false);
+  o.track_id = track;
+  return o;
+}
+
+}  // namespace
+
+TEST(RightAngles, TwoLinesThatAgreeOnARefusedHeadingErrorMakeTheFilterDoubtIt) {
+  WallSlam slam = room_with_a_confident_heading_error(false);
+  // Across the axes behind the robot, and along them ahead: two lines.
+  slam.observe_walls(scan(1200000, {tracked({-4, -3}, {-4, 3}, 7), tracked({-2, 3.5}, {4, 3.5}, 8)}));
+  // Both refused by the gate; the second, agreeing with the first, is
+  // measured again once the heading is doubted.
+  EXPECT_EQ(slam.stats().right_angle_rejections, 2);
+  EXPECT_EQ(slam.stats().right_angle_doubts, 1);
+  EXPECT_EQ(slam.stats().right_angle_headings, 1);
+  EXPECT_LT(heading_error_deg(slam, kOrigin), 1.0);
+}
+
+TEST(RightAngles, OneWallSeenAsTwoTracksIsOneWitnessAndAGyrosHeadingIsNotDoubted) {
+  // Two tracks of one line (a wall that is simply not square is refused
+  // every time it is seen): no doubt.
+  WallSlam one_wall = room_with_a_confident_heading_error(false);
+  one_wall.observe_walls(scan(1200000, {tracked({-4, -3.5}, {-4, 0}, 7), tracked({-4.2, 0.5}, {-4.2, 4}, 8)}));
+  EXPECT_EQ(one_wall.stats().right_angle_rejections, 2);
+  EXPECT_EQ(one_wall.stats().right_angle_doubts, 0);
+  EXPECT_GT(heading_error_deg(one_wall, kOrigin), 3.5);
+  // Two lines, but the turn came from a gyro.
+  WallSlam gyro = room_with_a_confident_heading_error(true);
+  gyro.observe_walls(scan(1200000, {tracked({-4, -3}, {-4, 3}, 7), tracked({-2, 3.5}, {4, 3.5}, 8)}));
+  EXPECT_EQ(gyro.stats().right_angle_doubts, 0);
+  EXPECT_GT(heading_error_deg(gyro, kOrigin), 3.5);
+}

@@ -41,6 +41,17 @@ double off_right_angle(double a, double b) {
 
 }  // namespace
 
+WallSlam::SquareLine WallSlam::square_line(double angle, double axis_angle, const Vec2& point) {
+  const double quarter = geometry::kPi / 2;
+  const long k = std::lround(geometry::angle_diff(angle, axis_angle) / quarter);
+  SquareLine l;
+  l.across = (k % 2) != 0;
+  // Along the normal of the axis direction the line is square to.
+  const double normal = axis_angle + (l.across ? 0.0 : quarter);
+  l.offset = std::cos(normal) * point.x() + std::sin(normal) * point.y();
+  return l;
+}
+
 double WallSlam::wall_length(const MapWall& w) const {
   return (backend_->point(w.p[1]) - backend_->point(w.p[0])).norm();
 }
@@ -142,15 +153,50 @@ void WallSlam::square_observation(const Observation& o) {
   nu(0) = -off;
   Eigen::MatrixXd r(1, 1);
   r(0, 0) = std::pow(geometry::deg2rad(options_.right_angle_sigma_deg), 2) + o.r(1, 1);
-  const Eigen::MatrixXd s = backend_->innovation_cov(ids, h, r);
+  Eigen::MatrixXd s = backend_->innovation_cov(ids, h, r);
   if (nu(0) * nu(0) / s(0, 0) > options_.bearing_gate_chi2) {
     ++stats_.right_angle_rejections;
     trace('r', -1, nu, s, false);
-    return;
+    if (!doubt_heading(square_line(seen.angle, b.angle, (q0 + q1) / 2), nu(0))) return;
+    s = backend_->innovation_cov(ids, h, r);
+    if (nu(0) * nu(0) / s(0, 0) > options_.bearing_gate_chi2) return;
   }
   const bool accepted = backend_->update(ids, nu, h, r);
   if (accepted) ++stats_.right_angle_headings;
   trace('r', -1, nu, s, accepted);
+}
+
+bool WallSlam::doubt_heading(const SquareLine& line, double innovation) {
+  const int needed = options_.right_angle_doubt_count;
+  // A gyro's heading does not drift by degrees unseen; lines near square
+  // that it refuses are lines that are not square (cars, sheds, debris:
+  // on the mock town route doubting them took the ATE from 0.15 to 1.3 m).
+  if (needed <= 0 || !odometry_heading_) return false;
+  const int64_t now = stats_.scans;
+  // One wall seen again (as another track) is not another witness: a wall
+  // that is simply not square is refused every time it is seen.
+  std::erase_if(refused_headings_, [&](const RefusedHeading& r) {
+    return now - r.scan >= options_.right_angle_doubt_scans ||
+           (r.line.across == line.across && std::abs(r.line.offset - line.offset) < kSameLineOffset);
+  });
+  refused_headings_.push_back({now, line, innovation});
+  if (static_cast<int>(refused_headings_.size()) < needed) return false;
+
+  // One side, and close together: one heading error, not lines that are
+  // simply not square (those scatter).
+  double lo = innovation, hi = innovation, sum = 0;
+  for (const RefusedHeading& r : refused_headings_) {
+    lo = std::min(lo, r.innovation);
+    hi = std::max(hi, r.innovation);
+    sum += r.innovation;
+  }
+  if (lo * hi <= 0 || hi - lo > geometry::deg2rad(options_.right_angle_tolerance_deg) / 2) return false;
+  const double mean = sum / static_cast<double>(refused_headings_.size());
+  // A zero motion with that much heading noise, alike in both filters.
+  backend_->predict(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, mean * mean).asDiagonal());
+  ++stats_.right_angle_doubts;
+  refused_headings_.clear();
+  return true;
 }
 
 }  // namespace wallslam::filters

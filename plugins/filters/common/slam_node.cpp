@@ -264,6 +264,7 @@ void SlamNode::finish() {
   m.count("right_angle_updates", st.right_angle_updates);
   m.count("right_angle_rejections", st.right_angle_rejections);
   m.count("right_angle_headings", st.right_angle_headings);
+  m.count("right_angle_doubts", st.right_angle_doubts);
   m.count("landmarks_added", st.landmarks_added);
   if (st.wall_updates > 0) m.set("wall_nis_mean", st.wall_nis_sum / static_cast<double>(st.wall_updates));
   if (heading_bias_.enabled()) m.set("heading_bias_deg_h", geometry::rad2deg(heading_bias_.bias()) * 3600);

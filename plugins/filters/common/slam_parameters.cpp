@@ -83,6 +83,14 @@ const core::ParamTable<WallSlamOptions>& wall_slam_params() {
           .range(0, 1000)
           .add("right_angle_observations", &O::right_angle_observations, "",
                "Walls seen but not in the map measure the heading against the axis wall too, once per tracked line")
+          .add("right_angle_doubt_count", &O::right_angle_doubt_count, "lines",
+               "This many refused right-angle measurements of distinct lines that agree (one side, within half "
+               "the tolerance) grow the heading's variance by their mean squared, and the last is measured "
+               "again; only while the turn is the odometry's alone, without a gyro (0: never)")
+          .range(0, 1000)
+          .add("right_angle_doubt_scans", &O::right_angle_doubt_scans, "scans",
+               "... all within this many scans")
+          .range(1, 1e6)
           .add("map_without_tilt", &O::map_without_tilt, "",
                "Scans whose pitch and roll are unknown (IMU outage) add walls too (false: they only update mapped "
                "walls; the ground on a slope looks like a wall)")

@@ -28,6 +28,7 @@ void WallSlam::predict(const msgs::motion_t& m) {
   pitch_ = m.pitch;
   roll_ = m.roll;
   tilt_known_ = !(m.flags & msgs::motion_t::FLAG_IMU_OUTAGE);
+  odometry_heading_ = (m.flags & msgs::motion_t::FLAG_ODOMETRY_HEADING) != 0;
   if (m.flags & msgs::motion_t::FLAG_FIRST) return;
   Eigen::Matrix3d q;
   for (int i = 0; i < 9; ++i) q(i / 3, i % 3) = m.cov[i];

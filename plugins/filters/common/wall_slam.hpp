@@ -91,6 +91,14 @@ struct WallSlamOptions {
   // Walls seen but not (yet) in the map measure the heading against the
   // axes the same way, once per tracked line.
   bool right_angle_observations = true;
+  // Lines that all say the heading is off by the same angle, and are all
+  // refused by the gate, say that the heading's variance is too small: this
+  // many of them (distinct lines, within right_angle_doubt_scans scans, all
+  // on one side and within half the tolerance of each other) grow the
+  // heading's variance by their mean innovation squared, and the last one
+  // is measured again (0: never).
+  int right_angle_doubt_count = 2;
+  int right_angle_doubt_scans = 15;
   // A scan whose tilt is unknown (the motion's IMU is out) cannot tell a
   // wall from the ground seen on a slope: it updates walls already mapped
   // (the gate checks those) but adds none, unless this is true. Its lines
@@ -178,7 +186,7 @@ struct WallSlamStats {
   // Normalised innovation squared of the accepted wall updates (2 dof; its
   // mean is 2 when the filter's covariances are right).
   double wall_nis_sum = 0;
-  int64_t right_angle_updates = 0, right_angle_rejections = 0, right_angle_headings = 0;
+  int64_t right_angle_updates = 0, right_angle_rejections = 0, right_angle_headings = 0, right_angle_doubts = 0;
   int64_t seen_through = 0, bad_walls = 0, removed_observations = 0;
   int64_t divergences = 0;
   int64_t fused_pieces = 0;  // observations merged into another of their scan (same wall)
@@ -304,6 +312,18 @@ class WallSlam {
   void square_up(const MapWall& w);
   void choose_axis();
   void square_observation(const Observation& o);
+  // A refused right-angle heading measurement of line `line`; true when it
+  // and the refused ones before it agree enough to doubt the heading, whose
+  // variance has then grown.
+  // A line square to the axes: across them or along, and where (m along
+  // the normal of that family): two tracks of one wall are one line.
+  struct SquareLine {
+    bool across = false;
+    double offset = 0;
+  };
+  static constexpr double kSameLineOffset = 1.0;  // m
+  static SquareLine square_line(double angle, double axis_angle, const Vec2& point);
+  bool doubt_heading(const SquareLine& line, double innovation);
   double wall_length(const MapWall& w) const;
   double off_square(const MapWall& a, const MapWall& b) const;
   void remember_landmark(int point);
@@ -330,9 +350,16 @@ class WallSlam {
   WallGrid grid_;
   int axis_wall_ = -1;  // the first long wall: the building's axes
   std::unordered_set<int> squared_tracks_;  // tracked lines that measured the heading
+  struct RefusedHeading {
+    int64_t scan;
+    SquareLine line;
+    double innovation;  // rad
+  };
+  std::vector<RefusedHeading> refused_headings_;  // recent, for doubt_heading
   WallSlamStats stats_;
   double pitch_ = 0, roll_ = 0;
   bool tilt_known_ = true;  // the last motion's pitch and roll were measured
+  bool odometry_heading_ = false;  // the last motion's turn is the odometry's alone (no gyro)
   double height_ = 0;  // m: the robot's height, dead-reckoned from the motions and the pitch
   DecisionLog* record_ = nullptr;
   const DecisionLog* replay_ = nullptr;
