@@ -14,6 +14,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "carmen_log.hpp"
@@ -41,6 +42,13 @@ std::string input_error(const std::function<void()>& parse) {
     return e.what();
   }
   return {};
+}
+
+// Each spec's error message holds its fragment.
+void expect_errors(const std::function<std::string(const std::string&)>& error,
+                   const std::vector<std::pair<std::string, std::string>>& spec_and_fragment) {
+  for (const auto& [spec, fragment] : spec_and_fragment)
+    EXPECT_NE(error(spec).find(fragment), std::string::npos) << spec << ": " << error(spec);
 }
 
 // A fresh folder per test, removed afterwards.
@@ -279,15 +287,13 @@ TEST(LaserMount, BadSpecsNameTheFlagAndWhatWasExpected) {
     CarmenReadOptions options;
     return input_error([&] { apply_laser_mount(spec, options, "--laser-mount"); });
   };
-  EXPECT_NE(error("0.4,0").find("--laser-mount: '0.4,0' has 2 fields, not 3; expected X,Y,YAW_DEG"),
-            std::string::npos)
-      << error("0.4,0");
-  EXPECT_NE(error("0.4,0,0,1").find("has 4 fields"), std::string::npos);
-  EXPECT_NE(error("a,0,0").find("'a' is not a number"), std::string::npos);
-  EXPECT_NE(error("0,nan,0").find("'nan' is not a number"), std::string::npos);
-  EXPECT_NE(error("0,,0").find("'' is not a number"), std::string::npos);
-  EXPECT_NE(error("11,0,0").find("'11' is out of range"), std::string::npos);
-  EXPECT_NE(error("0,0,181").find("'181' is out of range"), std::string::npos);
+  expect_errors(error, {{"0.4,0", "--laser-mount: '0.4,0' has 2 fields, not 3; expected X,Y,YAW_DEG"},
+                        {"0.4,0,0,1", "has 4 fields"},
+                        {"a,0,0", "'a' is not a number"},
+                        {"0,nan,0", "'nan' is not a number"},
+                        {"0,,0", "'' is not a number"},
+                        {"11,0,0", "'11' is out of range"},
+                        {"0,0,181", "'181' is out of range"}});
   EXPECT_EQ(error("-10,10,-180"), "");
 }
 
@@ -728,15 +734,15 @@ TEST(OdometryNoise, BadSpecsNameTheFlagAndWhatWasExpected) {
   const auto error = [](const std::string& spec) {
     return input_error([&] { parse_odometry_noise(spec); });
   };
-  EXPECT_NE(error("x=1").find("--odometry-noise: unknown key 'x'"), std::string::npos) << error("x=1");
-  EXPECT_NE(error("x=1").find("theta_per_m"), std::string::npos);
-  EXPECT_NE(error("d=abc").find("--odometry-noise: d='abc' is not a number >= 0"), std::string::npos) << error("d=abc");
-  EXPECT_NE(error("d=-1").find("is not a number >= 0"), std::string::npos);
-  EXPECT_NE(error("d").find("is not key=value"), std::string::npos);
-  EXPECT_NE(error("").find("--odometry-noise: empty"), std::string::npos);
-  EXPECT_NE(error("d=1,").find("trailing comma"), std::string::npos);
-  EXPECT_NE(error("d=1,d=2").find("given twice"), std::string::npos);
-  EXPECT_NE(error("loud").find("is not key=value"), std::string::npos);
+  expect_errors(error, {{"x=1", "--odometry-noise: unknown key 'x'"},
+                        {"x=1", "theta_per_m"},
+                        {"d=abc", "--odometry-noise: d='abc' is not a number >= 0"},
+                        {"d=-1", "is not a number >= 0"},
+                        {"d", "is not key=value"},
+                        {"", "--odometry-noise: empty"},
+                        {"d=1,", "trailing comma"},
+                        {"d=1,d=2", "given twice"},
+                        {"loud", "is not key=value"}});
 }
 
 TEST(OdometryNoise, FirstPoseAndStandstillAreUntouchedAndDrawNothing) {
