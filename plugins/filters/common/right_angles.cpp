@@ -192,8 +192,7 @@ bool WallSlam::doubt_heading(const SquareLine& line, double innovation) {
   }
   if (lo * hi <= 0 || hi - lo > geometry::deg2rad(options_.right_angle_tolerance_deg) / 2) return false;
   const double mean = sum / static_cast<double>(refused_headings_.size());
-  // A zero motion with that much heading noise, alike in both filters.
-  backend_->predict(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, mean * mean).asDiagonal());
+  grow_pose_doubt(0, std::abs(mean));
   ++stats_.right_angle_doubts;
   refused_headings_.clear();
   return true;

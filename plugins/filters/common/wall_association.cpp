@@ -260,8 +260,7 @@ void WallSlam::track_consistency(const msgs::wall_observations_t& scan, const st
   const double r = std::min(options_.diverged_position_sigma * std::pow(2.0, divergence_streak_++),
                             options_.relocalise_sigma);
   const double h = geometry::deg2rad(options_.diverged_heading_sigma_deg);
-  // A zero motion with this noise: the pose's covariance grows, alike in both filters.
-  backend_->predict(Eigen::Vector3d::Zero(), Eigen::Vector3d(r * r, r * r, h * h).asDiagonal());
+  grow_pose_doubt(r, h);
   // However small the doubt, the pose is found again as an uncertain one
   // is: by two walls at an angle, with new walls held back (at half a metre
   // of doubt and no more care, a mock town run took the walls of the next

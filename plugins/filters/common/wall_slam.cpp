@@ -36,6 +36,12 @@ void WallSlam::predict(const msgs::motion_t& m) {
   ++stats_.predictions;
 }
 
+void WallSlam::grow_pose_doubt(double position_sigma, double heading_sigma) {
+  // A zero motion with this noise: the pose's covariance grows, alike in both filters.
+  const double p = position_sigma * position_sigma;
+  backend_->predict(Eigen::Vector3d::Zero(), Eigen::Vector3d(p, p, heading_sigma * heading_sigma).asDiagonal());
+}
+
 double WallSlam::position_sigma() const {
   const Eigen::Matrix3d p = backend_->pose_cov();
   return std::sqrt(std::max(0.0, p(0, 0) + p(1, 1)));

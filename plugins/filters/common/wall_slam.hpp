@@ -324,6 +324,8 @@ class WallSlam {
   static constexpr double kSameLineOffset = 1.0;  // m
   static SquareLine square_line(double angle, double axis_angle, const Vec2& point);
   bool doubt_heading(const SquareLine& line, double innovation);
+  // The pose's covariance grown by these sigmas (m, rad), as by a zero motion.
+  void grow_pose_doubt(double position_sigma, double heading_sigma);
   double wall_length(const MapWall& w) const;
   double off_square(const MapWall& a, const MapWall& b) const;
   void remember_landmark(int point);
