@@ -32,22 +32,21 @@ LineAngle line_angle(const Vec2& p0, const Vec2& p1) {
   return a;
 }
 
+constexpr double kQuarter = geometry::kPi / 2;
+
+// The nearest whole number of quarter turns from line angle b to a.
+double quarter_turns(double a, double b) { return std::round(geometry::angle_diff(a, b) / kQuarter); }
+
 // How far two line angles are from parallel or perpendicular (rad, signed).
-double off_right_angle(double a, double b) {
-  const double quarter = geometry::kPi / 2;
-  const double d = geometry::angle_diff(a, b);
-  return d - quarter * std::round(d / quarter);
-}
+double off_right_angle(double a, double b) { return geometry::angle_diff(a, b) - kQuarter * quarter_turns(a, b); }
 
 }  // namespace
 
 WallSlam::SquareLine WallSlam::square_line(double angle, double axis_angle, const Vec2& point) {
-  const double quarter = geometry::kPi / 2;
-  const long k = std::lround(geometry::angle_diff(angle, axis_angle) / quarter);
   SquareLine l;
-  l.across = (k % 2) != 0;
+  l.across = std::fmod(std::abs(quarter_turns(angle, axis_angle)), 2.0) == 1.0;
   // Along the normal of the axis direction the line is square to.
-  const double normal = axis_angle + (l.across ? 0.0 : quarter);
+  const double normal = axis_angle + (l.across ? 0.0 : kQuarter);
   l.offset = std::cos(normal) * point.x() + std::sin(normal) * point.y();
   return l;
 }
@@ -184,7 +183,7 @@ bool WallSlam::doubt_heading(const SquareLine& line, double innovation) {
 
   // One side, and close together: one heading error, not lines that are
   // simply not square (those scatter).
-  double lo = innovation, hi = innovation, sum = 0;
+  double lo = innovation, hi = innovation, sum = 0;  // the newest is in the list too
   for (const RefusedHeading& r : refused_headings_) {
     lo = std::min(lo, r.innovation);
     hi = std::max(hi, r.innovation);

@@ -312,9 +312,6 @@ class WallSlam {
   void square_up(const MapWall& w);
   void choose_axis();
   void square_observation(const Observation& o);
-  // A refused right-angle heading measurement of line `line`; true when it
-  // and the refused ones before it agree enough to doubt the heading, whose
-  // variance has then grown.
   // A line square to the axes: across them or along, and where (m along
   // the normal of that family): two tracks of one wall are one line.
   struct SquareLine {
@@ -323,6 +320,9 @@ class WallSlam {
   };
   static constexpr double kSameLineOffset = 1.0;  // m
   static SquareLine square_line(double angle, double axis_angle, const Vec2& point);
+  // A refused right-angle heading measurement of `line`; true when it and
+  // the refused ones before it agree enough to doubt the heading, whose
+  // variance has then grown.
   bool doubt_heading(const SquareLine& line, double innovation);
   // The pose's covariance grown by these sigmas (m, rad), as by a zero motion.
   void grow_pose_doubt(double position_sigma, double heading_sigma);
