@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "carmen_import.hpp"
+#include "carmen_laser_mount.hpp"
 #include "commands.hpp"
 #include "laser_mount.hpp"
 #include "wallslam/io/atomic_file.hpp"
@@ -62,6 +63,19 @@ void write_reference(const std::filesystem::path& file, const std::vector<carmen
   core::io::write_file_atomic(file, out.str());
 }
 
+nlohmann::ordered_json mount_json(const filters::UnstatedMount& m) {
+  nlohmann::ordered_json j;
+  j["scans"] = m.scans;
+  j["turns_in_place"] = m.turns;
+  j["turns_matched"] = m.estimate.pairs;
+  j["turns_used"] = m.estimate.used;
+  j["offset_m"] = {m.estimate.offset.x(), m.estimate.offset.y()};
+  j["sigma_m"] = {m.estimate.sigma.x(), m.estimate.sigma.y()};
+  j["rms_residual_m"] = m.estimate.rms_residual;
+  j["applied"] = m.applied;
+  return j;
+}
+
 int run_import(const ImportOptions& o) {
   carmen::ImportSettings settings;
   settings.read.laser_height = o.laser_height;
@@ -70,8 +84,11 @@ int run_import(const ImportOptions& o) {
   settings.timing.rate_hz = o.rate;
   settings.noise = carmen::parse_odometry_noise(o.noise);
   settings.seed = o.seed;
-  const carmen::Timeline timeline = carmen::import_log(o.log, settings);
+  carmen::Timeline timeline = carmen::import_log(o.log, settings);
   const carmen::RepairReport& report = timeline.report;
+  // Where the laser sits, if the log does not say and the user did not.
+  const filters::UnstatedMount mount =
+      o.laser_mount.empty() ? filters::place_unstated_laser(timeline) : filters::UnstatedMount{};
 
   const std::filesystem::path out(o.out);
   write_rawlog(out, timeline.events);
@@ -81,6 +98,7 @@ int run_import(const ImportOptions& o) {
   j["rawlog"] = o.out;
   j["laser_height_m"] = o.laser_height;
   if (!o.laser_mount.empty()) j["laser_mount"] = o.laser_mount;
+  if (mount.scans > 0) j["laser_mount_estimate"] = mount_json(mount);
   j["odometry_noise"] = carmen::to_string(settings.noise);
   j["seed"] = o.seed;
   j["repairs"] = report.to_json();
@@ -88,6 +106,7 @@ int run_import(const ImportOptions& o) {
   sidecar.replace_extension(".import.json");
   core::io::write_file_atomic(sidecar, core::io::json_text(j) + "\n");
   std::cerr << report.summary() << "\n";
+  if (mount.scans > 0) std::cerr << "import-carmen: " << filters::describe(mount) << "\n";
   std::cerr << "import-carmen: wrote " << out.string() << (o.gt.empty() ? "" : " and " + o.gt) << "; repairs in "
             << sidecar.string() << "\n";
   if (report.truncated) {
@@ -115,7 +134,7 @@ CommandFn add_import_carmen_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--laser-mount", o->laser_mount,
                   "X,Y,YAW_DEG: the front laser's place on the robot (m forward, m left, degrees), over what the "
-                  "log says (DP-SLAM logs say nothing: the centre)");
+                  "log says (where it says nothing, as DP-SLAM logs, it is estimated from the turns in place)");
   cmd->add_option("--rate", *rate, "Scans per second: times from record order at this rate (for broken times)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--max-range", *max_range, "Max range of every laser (m), over what the log says")

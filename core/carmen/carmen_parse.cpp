@@ -76,6 +76,7 @@ void apply_overrides(SensorOffset& mount, LaserSide side, const CarmenReadOption
   if (options.laser_x) mount.x = *options.laser_x;
   if (options.laser_y) mount.y = *options.laser_y;
   if (options.laser_yaw) mount.yaw = *options.laser_yaw;
+  if (options.laser_x || options.laser_y || options.laser_yaw) mount.stated = true;
 }
 
 double flaser_max_range(LaserSide side, const LaserParams& params, const CarmenReadOptions& options) {
@@ -193,7 +194,7 @@ LaserScan parse_robotlaser(const LineFields& f, const CarmenReadOptions& options
   // The mount is where the laser pose sits in the robot pose's frame.
   const double c = std::cos(robot.theta), sn = std::sin(robot.theta);
   const double dx = laser.x - robot.x, dy = laser.y - robot.y;
-  s.sensor_offset = {c * dx + sn * dy, -sn * dx + c * dy, 0.0, geometry::wrap_angle(laser.theta - robot.theta)};
+  s.sensor_offset = {c * dx + sn * dy, -sn * dx + c * dy, 0.0, geometry::wrap_angle(laser.theta - robot.theta), true};
   apply_overrides(s.sensor_offset, side, options);
   s.reference_pose = laser;
   s.odometry_pose = robot;

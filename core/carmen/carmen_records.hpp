@@ -22,6 +22,9 @@ struct PlanarPose {
 // Where a laser sits on the robot; z comes from the options (logs never say).
 struct SensorOffset {
   double x = 0, y = 0, z = 0, yaw = 0;
+  // Whether the log (or the user) said where the laser sits: DP-SLAM logs
+  // never do, nor a CARMEN log without the laser's mount PARAMs.
+  bool stated = true;
 };
 
 struct Odometry {

@@ -96,7 +96,8 @@ class EventWriter {
                          s.type + " odometry", s.line});
       ++report_.odometry_events;
     }
-    events_.push_back({utime, scan_message(s, utime, scan_seq_++), s.reference_pose, s.type, s.line});
+    events_.push_back(
+        {utime, scan_message(s, utime, scan_seq_++), s.reference_pose, s.type, s.line, s.sensor_offset.stated});
     if (s.reference_pose) {
       ++report_.scans_with_reference;
       if (s.odometry_pose && same_pose(*s.reference_pose, *s.odometry_pose)) ++report_.reference_equals_odometry;

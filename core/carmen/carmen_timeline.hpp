@@ -33,6 +33,7 @@ struct Event {
   std::optional<PlanarPose> reference_pose;  // scans only, when the log gives one
   std::string source;                        // record type: "ODOM", "FLASER", "FLASER odometry", ...
   int line = 0;                              // of the record in the log
+  bool mount_stated = true;                  // scans: the log (or the user) placed the laser (SensorOffset::stated)
 };
 
 struct Timeline {

@@ -60,13 +60,14 @@ SensorOffset LaserParams::mount(LaserSide side) const {
   const double forward = get(robot + "offset").value_or(0.0);
   const double side_offset = get(robot + "side_offset").value_or(0.0);
   const auto angular = get(robot + "angular_offset");
-  if (side == LaserSide::front) return {forward, side_offset, 0.0, angular.value_or(0.0)};
+  const bool stated = get(robot + "offset") || get(robot + "side_offset") || angular;
+  if (side == LaserSide::front) return {forward, side_offset, 0.0, angular.value_or(0.0), stated};
   // CARMEN 0.7 gives the rear laser's full mount, its angular offset being
   // about pi. Older CARMEN only gives a distance behind the centre and
   // turns the laser by pi implicitly (localize: x + offset * cos(theta + pi)).
   if (angular && std::abs(geometry::wrap_angle(*angular - kPi)) < 0.1)
-    return {forward, side_offset, 0.0, geometry::wrap_angle(*angular)};
-  return {-forward, -side_offset, 0.0, geometry::wrap_angle(kPi + angular.value_or(0.0))};
+    return {forward, side_offset, 0.0, geometry::wrap_angle(*angular), stated};
+  return {-forward, -side_offset, 0.0, geometry::wrap_angle(kPi + angular.value_or(0.0)), stated};
 }
 
 std::optional<double> LaserParams::max_range(LaserSide side) const {

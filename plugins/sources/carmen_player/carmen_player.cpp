@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "carmen_import.hpp"
+#include "carmen_laser_mount.hpp"
 #include "laser_mount.hpp"
 #include "wallslam/param_table.hpp"
 #include "wallslam/registry.hpp"
@@ -66,7 +67,10 @@ class CarmenPlayer : public SourceNode {
         timeline_(carmen::import_log(require_file(ctx.params()), settings(carmen_player_params().read(ctx.params())))),
         scan_(ctx.publisher<msgs::laser_scan_t>("scan")),
         odometry_(ctx.publisher<msgs::odometry_t>("odometry")),
-        truth_(ctx.publisher<msgs::ground_truth_t>("ground_truth")) {}
+        truth_(ctx.publisher<msgs::ground_truth_t>("ground_truth")) {
+    // Where the laser sits, if the log does not say and the user did not.
+    if (ctx.params().get_string("laser_mount").empty()) mount_ = filters::place_unstated_laser(timeline_);
+  }
 
   std::optional<int64_t> next_utime() override {
     if (next_ >= timeline_.events.size()) return std::nullopt;
@@ -101,6 +105,11 @@ class CarmenPlayer : public SourceNode {
     m.count("repaired_times", r.zero_times + r.missing_times + r.rounded_times + r.duplicated_times +
                                   r.backwards_times + r.outlier_times);
     m.count("saturated_ranges", r.saturated_ranges);
+    if (mount_.scans > 0) {
+      m.count("laser_mount_turns", mount_.estimate.used);
+      m.set("laser_mount_x_m", mount_.applied ? mount_.estimate.offset.x() : 0.0);
+      m.set("laser_mount_y_m", mount_.applied ? mount_.estimate.offset.y() : 0.0);
+    }
     if (r.truncated) m.fault("truncated_log", r.truncation + " (the records before it were played)");
   }
 
@@ -133,6 +142,7 @@ class CarmenPlayer : public SourceNode {
 
   NodeContext& ctx_;
   carmen::Timeline timeline_;
+  filters::UnstatedMount mount_;
   Publisher<msgs::laser_scan_t> scan_;
   Publisher<msgs::odometry_t> odometry_;
   Publisher<msgs::ground_truth_t> truth_;
