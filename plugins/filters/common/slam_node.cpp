@@ -255,6 +255,7 @@ void SlamNode::finish() {
   m.count("ambiguous_observations", st.ambiguous);
   m.count("joint_rejections", st.joint_rejections);
   m.count("unsupported_scans", st.unsupported_scans);
+  m.count("scan_doubts", st.scan_doubts);
   m.count("walls_held_back", st.walls_held_back);
   m.count("relocalise_given_up", st.relocalise_given_up);
   m.count("skipped_observations", st.skipped);

@@ -62,6 +62,16 @@ const core::ParamTable<WallSlamOptions>& wall_slam_params() {
                "This many scans in a row whose proposed map walls (two at least) all fail: the filter has lost "
                "track, says so, and re-localises (0: never judged)")
           .range(0, 1e6)
+          .add("scan_doubt_max_m", &O::scan_doubt_max_m, "m",
+               "A scan whose proposed map walls (two at least, at an angle or on both sides) all fail, but one pose "
+               "correction this small fits: the pose's covariance grows by it, on motions whose turn is the "
+               "odometry's alone (0: never)")
+          .range(0, 100)
+          .add("scan_doubt_max_deg", &O::scan_doubt_max_deg, "deg", "... and whose turn is at most this")
+          .range(0, 180)
+          .add("scan_doubt_max_step", &O::scan_doubt_max_step, "m",
+               "... after a motion this short at most (a turn in place, a standstill)")
+          .range(0, 1000)
           .add("diverged_position_sigma", &O::diverged_position_sigma, "m",
                "Position sigma added then; doubled each further time with no update between, up to "
                "relocalise_sigma")

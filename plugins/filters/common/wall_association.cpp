@@ -4,6 +4,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
+#include "chi_square.hpp"
 #include "wall_slam.hpp"
 #include "wallslam/geometry/angles.hpp"
 
@@ -16,13 +17,15 @@ namespace wallslam::filters {
 namespace msgs = core::msgs;
 using geometry::angle_diff;
 
-std::optional<double> WallSlam::distance(const Observation& o, const MapWall& w) {
+std::optional<WallSlam::WallFit> WallSlam::fit(const Observation& o, const MapWall& w) {
   // Exact estimates (the compressed filter brings the points up first), so
   // that both filters gate alike.
   backend_->activate({w.p[0], w.p[1]});
   const Eigen::Vector3d pose = backend_->pose();
   const Vec2 p0 = backend_->point(w.p[0]), p1 = backend_->point(w.p[1]);
-  const WallPrediction pred = predict_wall(pose, p0, p1, o.geometry);
+  WallFit f;
+  f.prediction = predict_wall(pose, p0, p1, o.geometry);
+  const WallPrediction& pred = f.prediction;
   if (!pred.valid) return std::nullopt;
   // The observed extent must lie on (or near) the map wall's extent.
   const Vec2 t(-std::sin(o.z.y()), std::cos(o.z.y()));
@@ -30,11 +33,17 @@ std::optional<double> WallSlam::distance(const Observation& o, const MapWall& w)
   const double o0 = t.dot(o.q[0]), o1 = t.dot(o.q[1]);
   const double gap = std::max(std::min(o0, o1) - std::max(m0, m1), std::min(m0, m1) - std::max(o0, o1));
   if (gap > options_.association_overlap) return std::nullopt;
-  Eigen::Vector2d nu = o.z - pred.z;
-  nu.y() = angle_diff(o.z.y(), pred.z.y());
-  if (!plausible(nu)) return std::nullopt;
-  const Eigen::MatrixXd s = backend_->innovation_cov({w.p[0], w.p[1]}, pred.jacobian, o.r);
-  return nu.dot(s.inverse() * nu);
+  f.nu = o.z - pred.z;
+  f.nu.y() = angle_diff(o.z.y(), pred.z.y());
+  if (!plausible(f.nu)) return std::nullopt;
+  f.s = backend_->innovation_cov({w.p[0], w.p[1]}, pred.jacobian, o.r);
+  f.nis = f.nu.dot(f.s.inverse() * f.nu);
+  return f;
+}
+
+std::optional<double> WallSlam::distance(const Observation& o, const MapWall& w) {
+  if (const auto f = fit(o, w)) return f->nis;
+  return std::nullopt;
 }
 
 bool WallSlam::plausible(const Eigen::Vector2d& nu) const {
@@ -142,14 +151,6 @@ void WallSlam::fuse_pieces(std::vector<Observation>& obs, const std::vector<Wall
 
 namespace {
 
-// The chi-square value at 99.9 % for `dof` degrees of freedom
-// (Wilson-Hilferty; within 1 % of the table from 2 dof on).
-double chi2_999(int dof) {
-  const double k = dof, z = 3.0902;
-  const double a = 2.0 / (9.0 * k);
-  return k * std::pow(1 - a + z * std::sqrt(a), 3);
-}
-
 std::vector<std::size_t> associated(const std::vector<WallDecision>& decisions) {
   std::vector<std::size_t> used;
   for (std::size_t i = 0; i < decisions.size(); ++i)
@@ -159,40 +160,49 @@ std::vector<std::size_t> associated(const std::vector<WallDecision>& decisions) 
 
 }  // namespace
 
+WallSlam::JointFit WallSlam::joint_fit(const std::vector<std::pair<const Observation*, int>>& matches) {
+  JointFit f;
+  std::vector<int>& ids = f.points;
+  for (const auto& [o, wall] : matches)
+    for (int p : walls_[static_cast<std::size_t>(wall)].p)
+      if (std::find(ids.begin(), ids.end(), p) == ids.end()) ids.push_back(p);
+  backend_->activate(ids);
+  const Eigen::Vector3d pose = backend_->pose();
+  const Eigen::Index n = static_cast<Eigen::Index>(matches.size());
+  f.h = Eigen::MatrixXd::Zero(2 * n, 3 + 2 * static_cast<Eigen::Index>(ids.size()));
+  Eigen::MatrixXd r = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  f.nu.resize(2 * n);
+  f.nis.resize(n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Observation& o = *matches[static_cast<std::size_t>(k)].first;
+    const MapWall& w = walls_[static_cast<std::size_t>(matches[static_cast<std::size_t>(k)].second)];
+    const WallPrediction pred = predict_wall(pose, backend_->point(w.p[0]), backend_->point(w.p[1]), o.geometry);
+    Eigen::Vector2d e = o.z - pred.z;
+    e.y() = angle_diff(o.z.y(), pred.z.y());
+    f.nu.segment<2>(2 * k) = e;
+    f.h.block<2, 3>(2 * k, 0) = pred.jacobian.leftCols<3>();
+    for (int end = 0; end < 2; ++end) {
+      const auto col = 3 + 2 * (std::find(ids.begin(), ids.end(), w.p[end]) - ids.begin());
+      f.h.block<2, 2>(2 * k, col) += pred.jacobian.block<2, 2>(0, 3 + 2 * end);
+    }
+    r.block<2, 2>(2 * k, 2 * k) = o.r;
+    const Eigen::MatrixXd s = backend_->innovation_cov({w.p[0], w.p[1]}, pred.jacobian, o.r);
+    f.nis(k) = e.dot(s.ldlt().solve(e));
+  }
+  f.s = backend_->innovation_cov(ids, f.h, r);
+  return f;
+}
+
 void WallSlam::check_joint_compatibility(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions) {
   // Bounded: one observation dropped per round, at most one round per
   // association.
   for (std::vector<std::size_t> used = associated(decisions); used.size() >= 2; used = associated(decisions)) {
-    std::vector<int> ids;
-    for (std::size_t i : used)
-      for (int p : walls_[static_cast<std::size_t>(decisions[i].map_wall)].p)
-        if (std::find(ids.begin(), ids.end(), p) == ids.end()) ids.push_back(p);
-    backend_->activate(ids);
-    const Eigen::Vector3d pose = backend_->pose();
-    const Eigen::Index n = static_cast<Eigen::Index>(used.size());
-    Eigen::MatrixXd h = Eigen::MatrixXd::Zero(2 * n, 3 + 2 * static_cast<Eigen::Index>(ids.size()));
-    Eigen::MatrixXd r = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-    Eigen::VectorXd nu(2 * n), nis(n);
-    for (Eigen::Index k = 0; k < n; ++k) {
-      const Observation& o = obs[used[static_cast<std::size_t>(k)]];
-      const MapWall& w = walls_[static_cast<std::size_t>(decisions[used[static_cast<std::size_t>(k)]].map_wall)];
-      const WallPrediction pred = predict_wall(pose, backend_->point(w.p[0]), backend_->point(w.p[1]), o.geometry);
-      Eigen::Vector2d e = o.z - pred.z;
-      e.y() = angle_diff(o.z.y(), pred.z.y());
-      nu.segment<2>(2 * k) = e;
-      h.block<2, 3>(2 * k, 0) = pred.jacobian.leftCols<3>();
-      for (int end = 0; end < 2; ++end) {
-        const auto col = 3 + 2 * (std::find(ids.begin(), ids.end(), w.p[end]) - ids.begin());
-        h.block<2, 2>(2 * k, col) += pred.jacobian.block<2, 2>(0, 3 + 2 * end);
-      }
-      r.block<2, 2>(2 * k, 2 * k) = o.r;
-      const Eigen::MatrixXd s = backend_->innovation_cov({w.p[0], w.p[1]}, pred.jacobian, o.r);
-      nis(k) = e.dot(s.ldlt().solve(e));
-    }
-    const Eigen::MatrixXd s = backend_->innovation_cov(ids, h, r);
-    if (nu.dot(s.ldlt().solve(nu)) <= chi2_999(static_cast<int>(2 * n))) return;
+    std::vector<std::pair<const Observation*, int>> matches;
+    for (std::size_t i : used) matches.emplace_back(&obs[i], decisions[i].map_wall);
+    const JointFit f = joint_fit(matches);
+    if (f.nu.dot(f.s.ldlt().solve(f.nu)) <= chi2_999(static_cast<int>(f.nu.size()))) return;
     Eigen::Index worst = 0;
-    nis.maxCoeff(&worst);
+    f.nis.maxCoeff(&worst);
     decisions[used[static_cast<std::size_t>(worst)]] = {WallDecision::kSkip};
     ++stats_.joint_rejections;
   }
@@ -217,6 +227,14 @@ void WallSlam::track_relocalisation() {
   }
 }
 
+bool WallSlam::across(const std::vector<double>& normals) const {
+  const double min_angle = geometry::deg2rad(options_.relocalise_min_angle_deg);
+  for (std::size_t a = 0; a < normals.size(); ++a)
+    for (std::size_t b = a + 1; b < normals.size(); ++b)
+      if (std::abs(angle_diff(normals[a], normals[b])) >= min_angle) return true;
+  return false;
+}
+
 void WallSlam::track_consistency(const msgs::wall_observations_t& scan, const std::vector<char>& dropped,
                                  const std::vector<WallDecision>& decisions, int64_t updates_before) {
   // Doubted up to relocalise_sigma, the guard is on in full already and
@@ -230,14 +248,10 @@ void WallSlam::track_consistency(const msgs::wall_observations_t& scan, const st
   // corridor). When those all fail it is the pose; lines on one side that
   // all fail may be bad features (the face of a slope seen at another
   // range from another tilt).
-  std::vector<double> angles;
+  std::vector<double> normals;
   for (std::size_t i = 0; i < scan.walls.size(); ++i)
-    if (!dropped[i] && scan.walls[i].map_id >= 0) angles.push_back(scan.walls[i].alpha);
-  bool across = false;
-  const double min_angle = geometry::deg2rad(options_.relocalise_min_angle_deg);
-  for (std::size_t a = 0; a < angles.size() && !across; ++a)
-    for (std::size_t b = a + 1; b < angles.size() && !across; ++b)
-      across = std::abs(angle_diff(angles[a], angles[b])) >= min_angle;
+    if (!dropped[i] && scan.walls[i].map_id >= 0) normals.push_back(scan.walls[i].alpha);
+  const bool proposed_across = across(normals);
   // Walls that fitted and were held back (a corridor's, while relocalising)
   // say the pose is where it is thought to be, if not yet pinned.
   const bool held = std::any_of(decisions.begin(), decisions.end(), [](const WallDecision& d) { return d.held; });
@@ -246,7 +260,7 @@ void WallSlam::track_consistency(const msgs::wall_observations_t& scan, const st
     divergence_streak_ = 0;
   } else if (held) {
     inconsistent_scans_ = 0;
-  } else if (across) {
+  } else if (proposed_across) {
     ++inconsistent_scans_;
   }
   if (inconsistent_scans_ < options_.diverged_scans) return;

@@ -33,6 +33,7 @@ void WallSlam::predict(const msgs::motion_t& m) {
   Eigen::Matrix3d q;
   for (int i = 0; i < 9; ++i) q(i / 3, i % 3) = m.cov[i];
   backend_->predict(Eigen::Vector3d(m.dx, m.dy, m.dtheta), q);
+  last_step_ = std::hypot(m.dx, m.dy);
   ++stats_.predictions;
 }
 
@@ -98,6 +99,7 @@ void WallSlam::observe_walls(const msgs::wall_observations_t& scan) {
   for (const auto& w : scan.walls) obs.push_back(prepare(w, g));
 
   track_relocalisation();
+  doubt_pose_refused_by_scan(obs);
   std::vector<WallDecision> decisions;
   std::vector<char> dropped(obs.size(), 0);
   if (replay_) {

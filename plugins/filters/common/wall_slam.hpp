@@ -75,6 +75,21 @@ struct WallSlamOptions {
   // where the relocalisation guard holds new walls back until the map pins
   // the pose again, instead of writing walls that cross the buildings.
   int diverged_scans = 10;
+  // Before that, at the first such scan: when one small correction of the
+  // pose (at most scan_doubt_max_m and scan_doubt_max_deg) would make
+  // those walls fit together, the pose's covariance was too small there (a
+  // turn whose odometry is worse than its profile, a laser off the turning
+  // axis that the log does not place): it grows by that correction squared
+  // before the scan's walls are matched. Only while the turn is the
+  // odometry's alone, as the right-angle doubt, and after a motion of at
+  // most scan_doubt_max_step (a turn in place or a standstill: there a
+  // profile's variances, which grow with the distance, have next to
+  // nothing for a shift; while driving they cover some, and walls that all
+  // refuse the pose then are rather a map's or an association's error,
+  // left to the lost-track guard). 0: never.
+  double scan_doubt_max_m = 0.15;
+  double scan_doubt_max_deg = 4.0;
+  double scan_doubt_max_step = 0.05;
   double diverged_position_sigma = 0.5;
   double diverged_heading_sigma_deg = 5.0;
   double prior_range = 45.0;         // m: walls sent in the prior
@@ -189,6 +204,7 @@ struct WallSlamStats {
   int64_t right_angle_updates = 0, right_angle_rejections = 0, right_angle_headings = 0, right_angle_doubts = 0;
   int64_t seen_through = 0, bad_walls = 0, removed_observations = 0;
   int64_t divergences = 0;
+  int64_t scan_doubts = 0;  // scans whose walls together grew the pose's covariance (scan_doubt_max_m)
   int64_t fused_pieces = 0;  // observations merged into another of their scan (same wall)
 };
 
@@ -276,6 +292,24 @@ class WallSlam {
     std::vector<int> candidates;
   };
   Observation prepare(const core::msgs::wall_observation_t& w, const SensorGeometry& geometry) const;
+  // How an observation fits a map wall: prediction, innovation, its
+  // covariance and NIS (nullopt: no overlap, or implausibly far).
+  struct WallFit {
+    WallPrediction prediction;
+    Eigen::Vector2d nu;
+    Eigen::MatrixXd s;
+    double nis = 0;
+  };
+  std::optional<WallFit> fit(const Observation& o, const MapWall& w);
+  // Observations and the map walls they are matched with, together: the
+  // innovations, their Jacobian (pose, then `points` two columns each), the
+  // joint innovation covariance and each match's NIS alone.
+  struct JointFit {
+    std::vector<int> points;
+    Eigen::VectorXd nu, nis;
+    Eigen::MatrixXd h, s;
+  };
+  JointFit joint_fit(const std::vector<std::pair<const Observation*, int>>& matches);
   // Mahalanobis distance of an observation from a map wall (nullopt: no overlap).
   std::optional<double> distance(const Observation& o, const MapWall& w);
   bool plausible(const Eigen::Vector2d& innovation) const;
@@ -299,6 +333,11 @@ class WallSlam {
   // Counts the time spent relocalising; past relocalise_patience_s the guard
   // stands down until the pose is confident again.
   void track_relocalisation();
+  // Normals (from the laser) of two walls at an angle, or on both sides: see diverged_scans.
+  bool across(const std::vector<double>& normals) const;
+  // The scan's proposed map walls all refuse the pose by one small
+  // correction: the pose's covariance grows by it (scan_doubt_max_m).
+  void doubt_pose_refused_by_scan(const std::vector<Observation>& obs);
   // Counts the scans whose proposed map walls all failed; see diverged_scans.
   void track_consistency(const core::msgs::wall_observations_t& scan, const std::vector<char>& dropped,
                          const std::vector<WallDecision>& decisions, int64_t updates_before);
@@ -361,6 +400,7 @@ class WallSlam {
   WallSlamStats stats_;
   double pitch_ = 0, roll_ = 0;
   bool tilt_known_ = true;  // the last motion's pitch and roll were measured
+  double last_step_ = 0;           // m: how far the last motion went
   bool odometry_heading_ = false;  // the last motion's turn is the odometry's alone (no gyro)
   double height_ = 0;  // m: the robot's height, dead-reckoned from the motions and the pitch
   DecisionLog* record_ = nullptr;
