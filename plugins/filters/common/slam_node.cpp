@@ -71,14 +71,24 @@ void SlamNode::write_trace(const UpdateRecord& r) {
 }
 
 void SlamNode::on_motion(const msgs::motion_t& m) {
-  if (started_ && m.utime <= motion_utime_) {
+  if (motion_received_ && m.utime <= received_utime_) {
     ctx_.metrics().dropped("motion_out_of_order", "motion", "motion not newer than the last; dropped");
     return;
   }
+  motion_received_ = true;
+  received_utime_ = m.utime;
+  // A scan's walls come after its motion. Motions that overtake them (a
+  // dead reckoning catching up after an odometry gap sends several at
+  // once) wait, so that each scan's walls meet the state of their own time
+  // and its prior goes out from it.
   if (pending_pose_ >= 0) {
-    ctx_.metrics().count("scans_without_walls");
-    end_scan(pending_pose_);
+    waiting_motions_.push_back(m);
+    return;
   }
+  process_motion(m);
+}
+
+void SlamNode::process_motion(const msgs::motion_t& m) {
   if (!started_) {
     const auto& x = options_.initial_pose;
     const auto& s = options_.initial_sigma;
@@ -117,7 +127,25 @@ void SlamNode::learn_heading_bias() {
   turn_.inertial = false;
 }
 
+bool SlamNode::waiting_for(int64_t utime) const {
+  return std::any_of(waiting_motions_.begin(), waiting_motions_.end(),
+                     [utime](const msgs::motion_t& m) { return m.utime == utime; });
+}
+
+void SlamNode::process_waiting_motion() {
+  if (waiting_motions_.empty()) return;
+  const msgs::motion_t m = waiting_motions_.front();
+  waiting_motions_.pop_front();
+  process_motion(m);
+}
+
 void SlamNode::on_walls(const msgs::wall_observations_t& w) {
+  // The walls of a later scan: the pending scans before it have none coming.
+  while (pending_pose_ >= 0 && w.utime > pending_pose_ && waiting_for(w.utime)) {
+    ctx_.metrics().count("scans_without_walls");
+    end_scan(pending_pose_);
+    process_waiting_motion();
+  }
   if (w.utime != pending_pose_) {
     ctx_.metrics().dropped("walls_unmatched", "walls", "walls at " + std::to_string(w.utime) +
                                                  " us do not belong to the scan being processed; dropped");
@@ -126,6 +154,7 @@ void SlamNode::on_walls(const msgs::wall_observations_t& w) {
   repair_.observe_walls(slam_, w);
   report_repairs();
   end_scan(w.utime);
+  process_waiting_motion();
 }
 
 void SlamNode::on_landmarks(const msgs::landmark_observations_t& l) {
@@ -228,6 +257,11 @@ void SlamNode::publish_map(int64_t utime) { map_pub_.publish(slam_->map_message(
 
 void SlamNode::finish() {
   if (pending_pose_ >= 0) end_scan(pending_pose_);
+  while (!waiting_motions_.empty()) {  // scans whose walls never came
+    ctx_.metrics().count("scans_without_walls");
+    process_waiting_motion();
+    if (pending_pose_ >= 0) end_scan(pending_pose_);
+  }
   if (trace_output_) {
     trace_output_->commit(trace_);
   }

@@ -45,6 +45,10 @@ class SlamNode : public core::Node {
 
  private:
   void on_motion(const core::msgs::motion_t& m);
+  // The prediction of one motion, its prior, and the scan it opens.
+  void process_motion(const core::msgs::motion_t& m);
+  bool waiting_for(int64_t utime) const;  // a waiting motion has this time
+  void process_waiting_motion();          // the oldest waiting motion, if any
   void predict(const core::msgs::motion_t& m);
   void learn_heading_bias();
   void on_walls(const core::msgs::wall_observations_t& w);
@@ -71,6 +75,10 @@ class SlamNode : public core::Node {
   bool walls_wired_ = false, started_ = false;
   int64_t motion_utime_ = 0;    // time of the last prediction
   int64_t pending_pose_ = -1;   // a scan whose walls have not come yet
+  bool motion_received_ = false;
+  int64_t received_utime_ = 0;  // time of the last motion received (processed or waiting)
+  // Motions received while a scan's walls were pending, oldest first.
+  std::deque<core::msgs::motion_t> waiting_motions_;
   std::deque<core::msgs::landmark_observations_t> landmarks_;
   GroundTruthAnchor anchor_;
   SlamNodeOptions options_;
