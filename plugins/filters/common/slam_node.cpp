@@ -83,6 +83,13 @@ void SlamNode::on_motion(const msgs::motion_t& m) {
   // and its prior goes out from it.
   if (pending_pose_ >= 0) {
     waiting_motions_.push_back(m);
+    // Walls that stopped coming altogether (their node gone) do not hold
+    // the filter for ever: past this many waiting motions it goes on.
+    if (waiting_motions_.size() > kMaxWaitingMotions) {
+      ctx_.metrics().count("scans_without_walls");
+      end_scan(pending_pose_);
+      process_waiting_motion();
+    }
     return;
   }
   process_motion(m);

@@ -79,6 +79,7 @@ class SlamNode : public core::Node {
   int64_t received_utime_ = 0;  // time of the last motion received (processed or waiting)
   // Motions received while a scan's walls were pending, oldest first.
   std::deque<core::msgs::motion_t> waiting_motions_;
+  static constexpr std::size_t kMaxWaitingMotions = 500;
   std::deque<core::msgs::landmark_observations_t> landmarks_;
   GroundTruthAnchor anchor_;
   SlamNodeOptions options_;
