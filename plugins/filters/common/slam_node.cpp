@@ -71,11 +71,10 @@ void SlamNode::write_trace(const UpdateRecord& r) {
 }
 
 void SlamNode::on_motion(const msgs::motion_t& m) {
-  if (motion_received_ && m.utime <= received_utime_) {
+  if (m.utime <= received_utime_) {
     ctx_.metrics().dropped("motion_out_of_order", "motion", "motion not newer than the last; dropped");
     return;
   }
-  motion_received_ = true;
   received_utime_ = m.utime;
   // A scan's walls come after its motion. Motions that overtake them (a
   // dead reckoning catching up after an odometry gap sends several at

@@ -9,6 +9,7 @@
 // a global update so that it is complete.
 
 #include <deque>
+#include <limits>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -75,8 +76,8 @@ class SlamNode : public core::Node {
   bool walls_wired_ = false, started_ = false;
   int64_t motion_utime_ = 0;    // time of the last prediction
   int64_t pending_pose_ = -1;   // a scan whose walls have not come yet
-  bool motion_received_ = false;
-  int64_t received_utime_ = 0;  // time of the last motion received (processed or waiting)
+  // Time of the last motion received (processed or waiting); none yet: the lowest.
+  int64_t received_utime_ = std::numeric_limits<int64_t>::min();
   // Motions received while a scan's walls were pending, oldest first.
   std::deque<core::msgs::motion_t> waiting_motions_;
   static constexpr std::size_t kMaxWaitingMotions = 500;
