@@ -18,6 +18,7 @@
 #include "wallslam_msgs/map_wall_t.hpp"
 #include "wallslam_msgs/motion_t.hpp"
 #include "wallslam_msgs/odometry_t.hpp"
+#include "wallslam_msgs/pose_corrections_t.hpp"
 #include "wallslam_msgs/pose_prior_t.hpp"
 #include "wallslam_msgs/pose_t.hpp"
 #include "wallslam_msgs/removed_wall_t.hpp"
@@ -60,6 +61,9 @@ inline void check_array_counts(const msgs::pose_prior_t& m) {
   WALLSLAM_CHECK_COUNT(m, nwalls, y0);
   WALLSLAM_CHECK_COUNT(m, nwalls, x1);
   WALLSLAM_CHECK_COUNT(m, nwalls, y1);
+}
+inline void check_array_counts(const msgs::pose_corrections_t& m) {
+  WALLSLAM_CHECK_COUNT(m, nposes, poses);
 }
 inline void check_array_counts(const msgs::wall_observations_t& m) {
   WALLSLAM_CHECK_COUNT(m, nwalls, walls);

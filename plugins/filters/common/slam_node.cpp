@@ -19,6 +19,7 @@ void add_slam_node_interface(PluginSpec& s) {
   heading_bias_params().declare(s);
   slam_health_params().declare(s);
   repair_params().declare(s);
+  smoother_params().declare(s);
   s.subscribes_port<msgs::motion_t>("motion", "Dead-reckoned motion between scans, with tilt");
   s.subscribes_port<msgs::wall_observations_t>("walls", "Walls found in each scan", false);
   s.subscribes_port<msgs::landmark_observations_t>("landmarks", "Range-bearing point landmarks", false);
@@ -26,8 +27,9 @@ void add_slam_node_interface(PluginSpec& s) {
   s.publishes_port<msgs::pose_prior_t>("prior", "Predicted pose and nearby map walls, before each scan's walls");
   s.publishes_port<msgs::pose_t>("pose", "Estimated pose with covariance, after each scan");
   s.publishes_port<msgs::map_t>("map", "The map: points with covariance, walls as point pairs");
-  s.publishes_port<msgs::pose_t>("corrections",
-                                 "After a repair: the replayed scans' poses, re-estimated without the bad wall");
+  s.publishes_port<msgs::pose_corrections_t>("corrections",
+                                 "After a repair: the replayed scans' poses, re-estimated without the bad wall; at the "
+                                 "end of the run (smooth): every scan's pose, smoothed");
 }
 
 SlamNode::SlamNode(core::NodeContext& ctx, const BackendFactory& make_backend)
@@ -35,16 +37,18 @@ SlamNode::SlamNode(core::NodeContext& ctx, const BackendFactory& make_backend)
       prior_pub_(ctx.publisher<msgs::pose_prior_t>("prior")),
       pose_pub_(ctx.publisher<msgs::pose_t>("pose")),
       map_pub_(ctx.publisher<msgs::map_t>("map")),
-      corrections_pub_(ctx.publisher<msgs::pose_t>("corrections")),
+      corrections_pub_(ctx.publisher<msgs::pose_corrections_t>("corrections")),
       repair_(repair_params().read(ctx.params())),
       anchor_(ctx),
       options_(slam_node_params().read(ctx.params())),
       heading_bias_(heading_bias_params().read(ctx.params())),
-      health_(slam_health_params().read(ctx.params())) {
+      health_(slam_health_params().read(ctx.params())),
+      smoother_(smoother_params().read(ctx.params())) {
   const core::Params& p = ctx.params();
   std::unique_ptr<FilterBackend> backend = make_backend();
   backend->set_health_report([&ctx](const std::string& what) { ctx.metrics().fault("covariance", what); });
   slam_ = std::make_unique<WallSlam>(std::move(backend), wall_slam_params().read(p));
+  slam_->keep_pose_chain(smoother_.enabled);
   if (!options_.trace_file.empty()) {
     trace_output_ = std::make_unique<core::io::AtomicOutput>(ctx.output_dir() / options_.trace_file);
     trace_.open(trace_output_->temp_path());
@@ -225,7 +229,7 @@ void SlamNode::report_repairs() {
                     health_.seconds_since_start(r.utime));
     ctx_.metrics().fault("bad_wall", text);
   }
-  for (const msgs::pose_t& p : repair_.take_corrections()) corrections_pub_.publish(p);
+  publish_corrections(repair_.take_corrections());
   if (repair_.outgrown() && !outgrown_said_) {
     outgrown_said_ = true;
     ctx_.metrics().fault("repair_in_place", "the state outgrew repair_max_states (" +
@@ -259,6 +263,32 @@ void SlamNode::global_update(const std::string& reason) {
   ctx_.metrics().count("global_updates." + reason);
 }
 
+void SlamNode::publish_corrections(const std::vector<msgs::pose_t>& poses) {
+  if (poses.empty()) return;
+  msgs::pose_corrections_t c{};
+  c.utime = motion_utime_;
+  c.poses = poses;
+  c.nposes = static_cast<int32_t>(poses.size());
+  corrections_pub_.publish(c);
+}
+
+void SlamNode::smooth_trajectory_at_end() {
+  if (!smoother_.enabled) return;
+  SmoothedTrajectory t;
+  const std::vector<msgs::pose_t> poses = slam_->smoothed_poses(smoother_, &t);
+  publish_corrections(poses);
+  auto& m = ctx_.metrics();
+  m.count("smoothed_scans", static_cast<int64_t>(poses.size()));
+  m.count("smoothing_iterations", t.iterations);
+  m.count("smoothing_measurements", t.measurements);
+  m.count("smoothing_outliers", t.outliers);
+  m.count("smoothing_unmapped", t.unmapped);
+  m.set("smoothing_max_shift_m", t.max_shift_m);
+  if (!poses.empty() && !t.converged)
+    m.fault("smoothing", "the smoothing did not settle in " + std::to_string(t.iterations) +
+                             " iterations (smooth_iterations): the trajectory written is its last iterate");
+}
+
 void SlamNode::publish_map(int64_t utime) { map_pub_.publish(slam_->map_message(utime)); }
 
 void SlamNode::finish() {
@@ -276,6 +306,7 @@ void SlamNode::finish() {
   // The map goes out complete.
   global_update("end_of_run");
   publish_map(motion_utime_);  // the last scan's pose went out at this time
+  smooth_trajectory_at_end();
   auto& m = ctx_.metrics();
   const WallSlamStats& st = slam_->stats();
   const FilterBackend& b = slam_->backend();

@@ -58,6 +58,10 @@ class SlamNode : public core::Node {
   void end_scan(int64_t utime);
   void judge_scan(int64_t utime);
   void publish_map(int64_t utime);
+  // Every scan's pose smoothed against the final map, out as corrections.
+  void smooth_trajectory_at_end();
+  // Poses re-estimated, as one message.
+  void publish_corrections(const std::vector<core::msgs::pose_t>& poses);
   void write_trace(const UpdateRecord& r);
   void report_repairs();
   std::size_t live_walls() const;
@@ -68,7 +72,7 @@ class SlamNode : public core::Node {
   core::Publisher<core::msgs::pose_prior_t> prior_pub_;
   core::Publisher<core::msgs::pose_t> pose_pub_;
   core::Publisher<core::msgs::map_t> map_pub_;
-  core::Publisher<core::msgs::pose_t> corrections_pub_;
+  core::Publisher<core::msgs::pose_corrections_t> corrections_pub_;
   std::unique_ptr<WallSlam> slam_;
   FeatureRepair repair_;
   std::size_t repairs_reported_ = 0;
@@ -86,6 +90,7 @@ class SlamNode : public core::Node {
   SlamNodeOptions options_;
   HeadingBiasObserver heading_bias_;
   SlamHealth health_;
+  SmootherOptions smoother_;
   int64_t updates_ = 0;  // measurement updates applied before the current scan
   // The scan being processed: its interval, the odometry's share of its
   // turn, and the heading right after its prediction.

@@ -193,4 +193,20 @@ const core::ParamTable<RepairOptions>& repair_params() {
   return table;
 }
 
+const core::ParamTable<SmootherOptions>& smoother_params() {
+  using S = SmootherOptions;
+  static const auto table =
+      core::ParamTable<S>()
+          .add("smooth", &S::enabled, "",
+               "At the end of the run every scan's pose is re-estimated against the final map from the motions and "
+               "the measurements the filter applied, and goes out as a correction (the written trajectory is then "
+               "the smoothed one; off: each pose as the filter had it then)")
+          .add("smooth_iterations", &S::max_iterations, "", "Most Gauss-Newton iterations of the smoothing")
+          .range(1, 1000)
+          .add("smooth_huber_sigmas", &S::huber_sigmas, "sigmas",
+               "Measurements further than this from the final map weigh as a linear loss in the smoothing")
+          .range(0.1, 100);
+  return table;
+}
+
 }  // namespace wallslam::filters

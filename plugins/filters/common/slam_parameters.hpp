@@ -28,5 +28,6 @@ const core::ParamTable<HeadingBiasOptions>& heading_bias_params();
 const core::ParamTable<SlamNodeOptions>& slam_node_params();
 const core::ParamTable<SlamHealthOptions>& slam_health_params();
 const core::ParamTable<RepairOptions>& repair_params();
+const core::ParamTable<SmootherOptions>& smoother_params();
 
 }  // namespace wallslam::filters

@@ -20,7 +20,10 @@ WallSlam::WallSlam(std::unique_ptr<FilterBackend> backend, WallSlamOptions optio
       landmark_bearing_floor_(geometry::deg2rad(options.landmark_bearing_floor_deg)),
       max_innovation_angle_(geometry::deg2rad(options.max_innovation_deg)) {}
 
-void WallSlam::start(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov) { backend_->reset(pose, cov); }
+void WallSlam::start(const Eigen::Vector3d& pose, const Eigen::Matrix3d& cov) {
+  backend_->reset(pose, cov);
+  if (keep_chain_) chain_.start(pose, cov);
+}
 
 void WallSlam::predict(const msgs::motion_t& m) {
   // Pitch is positive nose down: forward travel then descends.
@@ -29,9 +32,13 @@ void WallSlam::predict(const msgs::motion_t& m) {
   roll_ = m.roll;
   tilt_known_ = !(m.flags & msgs::motion_t::FLAG_IMU_OUTAGE);
   odometry_heading_ = (m.flags & msgs::motion_t::FLAG_ODOMETRY_HEADING) != 0;
-  if (m.flags & msgs::motion_t::FLAG_FIRST) return;
+  const bool moved = !(m.flags & msgs::motion_t::FLAG_FIRST);
   Eigen::Matrix3d q;
   for (int i = 0; i < 9; ++i) q(i / 3, i % 3) = m.cov[i];
+  if (keep_chain_)
+    chain_.step(m.utime, moved, Eigen::Vector3d(m.dx, m.dy, m.dtheta), q, m.pitch, m.roll,
+                {backend_->pose(), backend_->pose_cov(), lost()});
+  if (!moved) return;
   backend_->predict(Eigen::Vector3d(m.dx, m.dy, m.dtheta), q);
   last_step_ = std::hypot(m.dx, m.dy);
   ++stats_.predictions;
@@ -40,7 +47,9 @@ void WallSlam::predict(const msgs::motion_t& m) {
 void WallSlam::grow_pose_doubt(double position_sigma, double heading_sigma) {
   // A zero motion with this noise: the pose's covariance grows, alike in both filters.
   const double p = position_sigma * position_sigma;
-  backend_->predict(Eigen::Vector3d::Zero(), Eigen::Vector3d(p, p, heading_sigma * heading_sigma).asDiagonal());
+  const Eigen::Matrix3d q = Eigen::Vector3d(p, p, heading_sigma * heading_sigma).asDiagonal();
+  backend_->predict(Eigen::Vector3d::Zero(), q);
+  if (keep_chain_) chain_.add_doubt(q);
 }
 
 double WallSlam::position_sigma() const {
@@ -188,6 +197,7 @@ void WallSlam::update_wall(MapWall& w, const Observation& o) {
   if (accepted) {
     ++stats_.wall_updates;
     stats_.wall_nis_sum += nis;
+    if (keep_chain_) chain_.wall({w.id, o.z, o.r, o.geometry});
   } else {
     ++stats_.failed_updates;
   }
@@ -224,6 +234,7 @@ void WallSlam::update_endpoints(MapWall& w, const Observation& o) {
     if (accepted) {
       ++stats_.endpoint_updates;
       w.real[k] = true;
+      if (keep_chain_) chain_.end({w.p[k], seen, r(0, 0), o.geometry});
     }
     trace('e', w.id, nu, s, accepted);
   }
@@ -342,6 +353,7 @@ int WallSlam::add_wall(const Observation& o, const std::vector<Observation>& all
   walls_.push_back(w);
   rebin(w);
   ++stats_.walls_added;
+  if (keep_chain_) chain_.wall({w.id, o.z, o.r, o.geometry});
   trace('n', w.id, Eigen::VectorXd(), Eigen::MatrixXd(), true);
   return w.id;
 }
@@ -391,6 +403,7 @@ void WallSlam::observe_landmarks(const msgs::landmark_observations_t& o) {
       const Eigen::MatrixXd s_lm = backend_->innovation_cov({point}, pred.jacobian, r);
       const bool accepted = backend_->update({point}, nu, pred.jacobian, r);
       if (accepted) ++stats_.landmark_updates;
+      if (accepted && keep_chain_) chain_.landmark({point, z, r, sx, sy, syaw});
       trace('l', point, nu, s_lm, accepted);
       remember_landmark(point);
       continue;
@@ -411,6 +424,7 @@ void WallSlam::observe_landmarks(const msgs::landmark_observations_t& o) {
     landmark_seen_at_.push_back(mean);
     if (sensor_id >= 0) landmarks_[sensor_id] = id;
     ++stats_.landmarks_added;
+    if (keep_chain_) chain_.landmark({id, z, r, sx, sy, syaw});
   }
 }
 
@@ -442,6 +456,50 @@ msgs::pose_prior_t WallSlam::prior_message(int64_t utime) {
   }
   m.nwalls = static_cast<int32_t>(m.wall_id.size());
   return m;
+}
+
+SmootherMap WallSlam::smoother_map() {
+  SmootherMap map;
+  for (const MapWall& w : walls_) {
+    if (w.removed) continue;
+    const std::vector<int> ids = {w.p[0], w.p[1]};
+    backend_->activate(ids);
+    Eigen::MatrixXd h = Eigen::MatrixXd::Zero(4, 7);
+    h.rightCols<4>().setIdentity();
+    SmootherMap::Wall entry;
+    entry.p0 = w.p[0];
+    entry.p1 = w.p[1];
+    entry.a = backend_->point(w.p[0]);
+    entry.b = backend_->point(w.p[1]);
+    entry.cov = backend_->innovation_cov(ids, h, Eigen::MatrixXd::Zero(4, 4));
+    map.walls.emplace(w.id, entry);
+  }
+  for (int id : backend_->point_ids()) map.points.emplace(id, SmootherMap::Point{backend_->point(id), backend_->point_cov(id)});
+  return map;
+}
+
+std::vector<msgs::pose_t> WallSlam::smoothed_poses(const SmootherOptions& options, SmoothedTrajectory* summary) {
+  std::vector<msgs::pose_t> out;
+  if (!keep_chain_ || chain_.empty()) return out;
+  const std::vector<ScanStep> steps = chain_.steps({backend_->pose(), backend_->pose_cov(), lost()});
+  SmoothedTrajectory t = smooth_trajectory(steps, chain_.prior(), chain_.prior_cov(), smoother_map(), options);
+  for (std::size_t k = 0; k < steps.size() && k < t.poses.size(); ++k) {
+    msgs::pose_t m{};
+    m.utime = steps[k].utime;
+    m.x = t.poses[k].x();
+    m.y = t.poses[k].y();
+    m.theta = t.poses[k].z();
+    // The filter's own covariance at that scan: an upper bound of the
+    // smoothed pose's (the smoothing holds the map fixed, and the map's own
+    // error, common to every pose that saw it, is not in its marginals).
+    for (int i = 0; i < 9; ++i) m.cov[i] = steps[k].estimate_cov(i / 3, i % 3);
+    m.pitch = steps[k].pitch;
+    m.roll = steps[k].roll;
+    m.status = steps[k].lost ? msgs::pose_t::STATUS_LOST : msgs::pose_t::STATUS_OK;
+    out.push_back(m);
+  }
+  if (summary) *summary = std::move(t);
+  return out;
 }
 
 msgs::pose_t WallSlam::pose_message(int64_t utime) const {

@@ -20,6 +20,8 @@
 
 #include "filter_backend.hpp"
 #include "measurement_models.hpp"
+#include "pose_chain_log.hpp"
+#include "trajectory_smoother.hpp"
 #include "wall_grid.hpp"
 #include "wallslam/messages.hpp"
 
@@ -239,6 +241,13 @@ class WallSlam {
   core::msgs::pose_t pose_message(int64_t utime) const;
   core::msgs::map_t map_message(int64_t utime) const;
 
+  // Keep what each scan did (the motion, the measurements applied), for
+  // smoothed_poses() at the end of the run.
+  void keep_pose_chain(bool keep) { keep_chain_ = keep; }
+  // Every scan's pose re-estimated against the map as it is now
+  // (trajectory_smoother.hpp), as pose messages; empty without the chain.
+  std::vector<core::msgs::pose_t> smoothed_poses(const SmootherOptions& options, SmoothedTrajectory* summary);
+
   // Test hooks: record the associations, or replay recorded ones.
   void record_decisions(DecisionLog* log) { record_ = log; }
   void replay_decisions(const DecisionLog* log) { replay_ = log; }
@@ -368,6 +377,7 @@ class WallSlam {
   double wall_length(const MapWall& w) const;
   double off_square(const MapWall& a, const MapWall& b) const;
   void remember_landmark(int point);
+  SmootherMap smoother_map();
   // Observations on the line of a removed wall are dropped (kSkip).
   void drop_removed(const std::vector<Observation>& obs, std::vector<WallDecision>& decisions);
   bool on_removed_line(const Observation& o) const;
@@ -403,6 +413,8 @@ class WallSlam {
   double last_step_ = 0;           // m: how far the last motion went
   bool odometry_heading_ = false;  // the last motion's turn is the odometry's alone (no gyro)
   double height_ = 0;  // m: the robot's height, dead-reckoned from the motions and the pitch
+  bool keep_chain_ = false;
+  PoseChainLog chain_;
   DecisionLog* record_ = nullptr;
   const DecisionLog* replay_ = nullptr;
   UpdateTrace trace_;

@@ -42,7 +42,9 @@ class MapWriter : public Node {
     s.param("scan_every", 2, "scans", "With `scan` wired: draw the points of every n-th scan at its estimated pose").range(1, 1e6);
     s.subscribes_port<msgs::map_t>("map", "The filter's map (the last one received is written)");
     s.subscribes_port<msgs::pose_t>("pose", "Estimated poses", false);
-    s.subscribes_port<msgs::pose_t>("corrections", "Poses re-estimated after a repair: replace those of the same times",
+    s.subscribes_port<msgs::pose_corrections_t>("corrections",
+                                                "Poses re-estimated (a repair, the smoothing at the end of a run): "
+                                                "they replace those of the same times",
                                     false);
     s.subscribes_port<msgs::ground_truth_t>("ground_truth", "True poses", false);
     s.subscribes_port<msgs::laser_scan_t>("scan", "Laser scans, drawn as points under the map", false);
@@ -54,7 +56,9 @@ class MapWriter : public Node {
     ctx.subscribe<msgs::pose_t>("pose", [this](const msgs::pose_t& m) {
       path_.push_back({m.utime, Pose2{m.x, m.y, m.theta}});
     });
-    ctx.subscribe<msgs::pose_t>("corrections", [this](const msgs::pose_t& m) { correct(m); });
+    ctx.subscribe<msgs::pose_corrections_t>("corrections", [this](const msgs::pose_corrections_t& c) {
+      for (const msgs::pose_t& m : c.poses) correct(m);
+    });
     ctx.subscribe<msgs::ground_truth_t>("ground_truth", [this](const msgs::ground_truth_t& m) {
       truth_.push_back({m.utime, Pose2{m.x, m.y, m.yaw}});
     });

@@ -51,8 +51,9 @@ class TrajectoryWriter : public Node {
             "Also a pose at every odometry message: the latest estimated pose composed with the odometry since "
             "(relation metrics on logs with sparse scans then measure the estimate, not interpolation)");
     s.subscribes_port<msgs::pose_t>("pose", "Estimated poses", false);
-    s.subscribes_port<msgs::pose_t>("corrections",
-                                    "Poses re-estimated after a filter went back in time (a repair): they replace "
+    s.subscribes_port<msgs::pose_corrections_t>("corrections",
+                                    "Poses re-estimated after a filter went back in time (a repair) or smoothed at "
+                                    "the end of its run: they replace "
                                     "the poses of the same times; the files are then written at the end",
                                     false);
     s.subscribes_port<msgs::odometry_t>("odometry", "Wheel odometry", false);
@@ -76,9 +77,9 @@ class TrajectoryWriter : public Node {
         if (corrected_) held_.emplace_back(m);
         else on_pose(m);
       });
-      ctx.subscribe<msgs::pose_t>("corrections", [this](const msgs::pose_t& m) {
-        corrections_[m.utime] = m;
-        ctx_.metrics().count("corrections");
+      ctx.subscribe<msgs::pose_corrections_t>("corrections", [this](const msgs::pose_corrections_t& c) {
+        for (const msgs::pose_t& m : c.poses) corrections_[m.utime] = m;
+        ctx_.metrics().count("corrections", static_cast<int64_t>(c.poses.size()));
       });
     }
     if (ctx.subscribes("odometry")) {
