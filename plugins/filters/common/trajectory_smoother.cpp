@@ -27,7 +27,7 @@ struct NormalEquations {
   std::vector<Mat3> diagonal, before;  // before[k]: block (k-1, k); before[0] unused
   std::vector<Vec3> g;
   double cost = 0;
-  int64_t measurements = 0, outliers = 0, unmapped = 0;
+  int64_t measurements = 0, unmapped = 0;
   // Every sighting in the steps' order gets an index: those `rejected`
   // (the outliers of a solution before) are left out, and `outlier` says
   // which are beyond the gate at this linearisation.
@@ -53,7 +53,6 @@ void add_measurement(NormalEquations& ne, std::size_t k, std::size_t index, cons
   const double weight = chi <= k_h ? 1.0 : k_h / chi;
   ne.cost += chi <= k_h ? chi2 : 2 * k_h * chi - k_h * k_h;
   ++ne.measurements;
-  if (chi2 > outlier_chi2) ++ne.outliers;
   const Eigen::Matrix<double, 3, M> jtw = weight * j.transpose() * w;
   ne.diagonal[k] += jtw * j;
   ne.g[k] -= jtw * r;
@@ -140,17 +139,24 @@ void add_motion(NormalEquations& ne, std::size_t k, const Vec3& a, const Vec3& b
   ne.g[k] -= jb.transpose() * w * r;
 }
 
-NormalEquations linearise(const std::vector<ScanStep>& steps, const std::vector<Vec3>& poses, const Vec3& prior,
-                          const Mat3& prior_cov, const SmootherMap& map, const SmootherOptions& options,
-                          const std::vector<char>* rejected) {
-  NormalEquations ne(steps.size());
+struct Problem {
+  const std::vector<ScanStep>& steps;
+  const Vec3& prior;
+  const Mat3& prior_cov;
+  const SmootherMap& map;
+  const SmootherOptions& options;
+};
+
+NormalEquations linearise(const Problem& p, const std::vector<Vec3>& poses, const std::vector<char>* rejected) {
+  const SmootherOptions& options = p.options;
+  NormalEquations ne(p.steps.size());
   ne.rejected = rejected;
   const Mat3 still = Mat3::Zero();
-  for (std::size_t k = 0; k < steps.size(); ++k) {
-    const ScanStep& step = steps[k];
+  for (std::size_t k = 0; k < p.steps.size(); ++k) {
+    const ScanStep& step = p.steps[k];
     if (k == 0) {
-      const Vec3 r(poses[0].x() - prior.x(), poses[0].y() - prior.y(), angle_diff(poses[0].z(), prior.z()));
-      const Mat3 w = regularised(prior_cov + (step.moved ? step.q : still), options.still_sigma).inverse();
+      const Vec3 r(poses[0].x() - p.prior.x(), poses[0].y() - p.prior.y(), angle_diff(poses[0].z(), p.prior.z()));
+      const Mat3 w = regularised(p.prior_cov + (step.moved ? step.q : still), options.still_sigma).inverse();
       ne.cost += r.dot(w * r);
       ne.diagonal[0] += w;
       ne.g[0] -= w * r;
@@ -158,9 +164,9 @@ NormalEquations linearise(const std::vector<ScanStep>& steps, const std::vector<
       add_motion(ne, k, poses[k - 1], poses[k], step.moved ? step.delta : Vec3::Zero(),
                  regularised(step.moved ? step.q : still, options.still_sigma));
     }
-    add_walls(ne, k, poses[k], step, map, options);
-    add_ends(ne, k, poses[k], step, map, options);
-    add_landmarks(ne, k, poses[k], step, map, options);
+    add_walls(ne, k, poses[k], step, p.map, options);
+    add_ends(ne, k, poses[k], step, p.map, options);
+    add_landmarks(ne, k, poses[k], step, p.map, options);
   }
   return ne;
 }
@@ -198,14 +204,6 @@ bool finite(const std::vector<Vec3>& d) {
   return std::all_of(d.begin(), d.end(), [](const Vec3& v) { return v.allFinite(); });
 }
 
-struct Problem {
-  const std::vector<ScanStep>& steps;
-  const Vec3& prior;
-  const Mat3& prior_cov;
-  const SmootherMap& map;
-  const SmootherOptions& options;
-};
-
 struct Solution {
   std::vector<Vec3> poses;
   NormalEquations ne{0};
@@ -217,14 +215,14 @@ struct Solution {
 Solution gauss_newton(const Problem& p, std::vector<Vec3> start, const std::vector<char>* rejected) {
   Solution out;
   out.poses = std::move(start);
-  out.ne = linearise(p.steps, out.poses, p.prior, p.prior_cov, p.map, p.options, rejected);
+  out.ne = linearise(p, out.poses, rejected);
   for (int it = 0; it < p.options.max_iterations; ++it) {
     const std::vector<Vec3> d = solve(out.ne);
     if (!finite(d)) break;
     bool took = false;
     for (double f = 1.0; f > 0.05; f *= 0.5) {
       std::vector<Vec3> trial = moved_by(out.poses, d, f);
-      NormalEquations next = linearise(p.steps, trial, p.prior, p.prior_cov, p.map, p.options, rejected);
+      NormalEquations next = linearise(p, trial, rejected);
       if (next.cost <= out.ne.cost) {
         out.poses = std::move(trial);
         out.ne = std::move(next);
