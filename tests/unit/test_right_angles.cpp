@@ -124,12 +124,14 @@ TEST(RightAngles, AWallFarFromSquareIsNotMeasured) {
 namespace {
 
 // The room, then a heading 4 degrees off that the filter is sure of (its
-// sigma 0.1 degree): the odometry's turn alone, with no gyro to check it.
-WallSlam room_with_a_confident_heading_error(bool gyro) {
+// sigma 0.1 degree); `flags` say where the turn came from (none: a gyro's).
+constexpr int32_t kOdometryAlone = msgs::motion_t::FLAG_ODOMETRY_HEADING;
+constexpr int32_t kImuOutage = msgs::motion_t::FLAG_ODOMETRY_HEADING | msgs::motion_t::FLAG_IMU_OUTAGE;
+WallSlam room_with_a_confident_heading_error(int32_t flags) {
   WallSlam slam = square_room();
   msgs::motion_t m = stay(1200000, 0.001, geometry::deg2rad(0.1));
   m.dtheta = geometry::deg2rad(4);
-  if (!gyro) m.flags |= msgs::motion_t::FLAG_ODOMETRY_HEADING;
+  m.flags |= flags;
   slam.predict(m);
   return slam;
 }
@@ -144,7 +146,7 @@ msgs::wall_observation_t tracked(const Vec& a, const Vec& b, int track) {
 }  // namespace
 
 TEST(RightAngles, TwoLinesThatAgreeOnARefusedHeadingErrorMakeTheFilterDoubtIt) {
-  WallSlam slam = room_with_a_confident_heading_error(false);
+  WallSlam slam = room_with_a_confident_heading_error(kOdometryAlone);
   // Across the axes behind the robot, and along them ahead: two lines.
   slam.observe_walls(scan(1200000, {tracked({-4, -3}, {-4, 3}, 7), tracked({-2, 3.5}, {4, 3.5}, 8)}));
   // Both refused by the gate; the second, agreeing with the first, is
@@ -158,14 +160,24 @@ TEST(RightAngles, TwoLinesThatAgreeOnARefusedHeadingErrorMakeTheFilterDoubtIt) {
 TEST(RightAngles, OneWallSeenAsTwoTracksIsOneWitnessAndAGyrosHeadingIsNotDoubted) {
   // Two tracks of one line (a wall that is simply not square is refused
   // every time it is seen): no doubt.
-  WallSlam one_wall = room_with_a_confident_heading_error(false);
+  WallSlam one_wall = room_with_a_confident_heading_error(kOdometryAlone);
   one_wall.observe_walls(scan(1200000, {tracked({-4, -3.5}, {-4, 0}, 7), tracked({-4.2, 0.5}, {-4.2, 4}, 8)}));
   EXPECT_EQ(one_wall.stats().right_angle_rejections, 2);
   EXPECT_EQ(one_wall.stats().right_angle_doubts, 0);
   EXPECT_GT(heading_error_deg(one_wall, kOrigin), 3.5);
   // Two lines, but the turn came from a gyro.
-  WallSlam gyro = room_with_a_confident_heading_error(true);
+  WallSlam gyro = room_with_a_confident_heading_error(0);
   gyro.observe_walls(scan(1200000, {tracked({-4, -3}, {-4, 3}, 7), tracked({-2, 3.5}, {4, 3.5}, 8)}));
   EXPECT_EQ(gyro.stats().right_angle_doubts, 0);
   EXPECT_GT(heading_error_deg(gyro, kOrigin), 3.5);
+}
+
+TEST(RightAngles, NorTheOdometrysHeadingThatBridgesAnImuOutage) {
+  // The same two lines while the IMU is out: the scans' tilt is unknown,
+  // so lines that agree against the heading may be bent by it.
+  WallSlam slam = room_with_a_confident_heading_error(kImuOutage);
+  slam.observe_walls(scan(1200000, {tracked({-4, -3}, {-4, 3}, 7), tracked({-2, 3.5}, {4, 3.5}, 8)}));
+  EXPECT_EQ(slam.stats().right_angle_rejections, 2);
+  EXPECT_EQ(slam.stats().right_angle_doubts, 0);
+  EXPECT_GT(heading_error_deg(slam, kOrigin), 3.5);
 }

@@ -35,13 +35,15 @@ WallSlam corridor_end(bool doubt = true) {
 
 // A turn on the spot of 0.2 rad that moved the robot 10 cm to its left and
 // 10 cm back (a laser off the turning axis), which the motion's covariance
-// (1 cm, 0.1 degree) does not allow for; the turn is the odometry's alone
-// unless `gyro`.
+// (1 cm, 0.1 degree) does not allow for; `flags` say where the turn came
+// from (none: a gyro's).
 const Eigen::Vector3d kAfterTurn(-0.10, 0.10, 0.2);
-void turn_with_an_unmodelled_shift(WallSlam& slam, bool gyro) {
+constexpr int32_t kOdometryAlone = msgs::motion_t::FLAG_ODOMETRY_HEADING;
+constexpr int32_t kImuOutage = msgs::motion_t::FLAG_ODOMETRY_HEADING | msgs::motion_t::FLAG_IMU_OUTAGE;
+void turn_with_an_unmodelled_shift(WallSlam& slam, int32_t flags) {
   msgs::motion_t m = stay(1200000, 0.01, 0.0017);
   m.dtheta = kAfterTurn.z();
-  if (!gyro) m.flags |= msgs::motion_t::FLAG_ODOMETRY_HEADING;
+  m.flags |= flags;
   slam.predict(m);
 }
 
@@ -57,7 +59,7 @@ double position_error(const WallSlam& slam, const Eigen::Vector3d& truth) {
 
 TEST(ScanDoubt, WallsThatAllRefuseOneSmallShiftGrowThePosesCovarianceAndThenFit) {
   WallSlam slam = corridor_end();
-  turn_with_an_unmodelled_shift(slam, false);
+  turn_with_an_unmodelled_shift(slam, kOdometryAlone);
   slam.observe_walls(corridor_seen_from(kAfterTurn));
   EXPECT_EQ(slam.stats().scan_doubts, 1);
   EXPECT_EQ(slam.stats().wall_updates, 3);
@@ -66,7 +68,7 @@ TEST(ScanDoubt, WallsThatAllRefuseOneSmallShiftGrowThePosesCovarianceAndThenFit)
 
 TEST(ScanDoubt, WithoutItTheWallsAreRefused) {
   WallSlam slam = corridor_end(false);
-  turn_with_an_unmodelled_shift(slam, false);
+  turn_with_an_unmodelled_shift(slam, kOdometryAlone);
   slam.observe_walls(corridor_seen_from(kAfterTurn));
   EXPECT_EQ(slam.stats().scan_doubts, 0);
   EXPECT_EQ(slam.stats().wall_updates, 0);
@@ -75,14 +77,24 @@ TEST(ScanDoubt, WithoutItTheWallsAreRefused) {
 
 TEST(ScanDoubt, AGyrosTurnIsNotDoubted) {
   WallSlam slam = corridor_end();
-  turn_with_an_unmodelled_shift(slam, true);
+  turn_with_an_unmodelled_shift(slam, 0);
   slam.observe_walls(corridor_seen_from(kAfterTurn));
   EXPECT_EQ(slam.stats().scan_doubts, 0);
 }
 
+TEST(ScanDoubt, NorTheOdometrysTurnThatBridgesAnImuOutage) {
+  // In an outage the scans' tilt is unknown: walls that refuse the pose
+  // are as likely lines the unknown tilt bent.
+  WallSlam slam = corridor_end();
+  turn_with_an_unmodelled_shift(slam, kImuOutage);
+  slam.observe_walls(corridor_seen_from(kAfterTurn));
+  EXPECT_EQ(slam.stats().scan_doubts, 0);
+  EXPECT_EQ(slam.stats().wall_updates, 0);
+}
+
 TEST(ScanDoubt, WallsNoOnePoseExplainsAreNotTakenForThePosesError) {
   WallSlam slam = corridor_end();
-  turn_with_an_unmodelled_shift(slam, false);
+  turn_with_an_unmodelled_shift(slam, kOdometryAlone);
   // The right side seen 20 cm nearer than it is: both sides of the
   // corridor then refuse the pose as 10 cm too far from them, which no
   // shift makes (every wall still refused, as in the first test).
@@ -95,7 +107,7 @@ TEST(ScanDoubt, WallsNoOnePoseExplainsAreNotTakenForThePosesError) {
 
 TEST(ScanDoubt, AShiftBeyondTheBoundIsLeftToTheLostTrackGuard) {
   WallSlam slam = corridor_end();
-  turn_with_an_unmodelled_shift(slam, false);
+  turn_with_an_unmodelled_shift(slam, kOdometryAlone);
   slam.observe_walls(corridor_seen_from(Eigen::Vector3d(-0.10, 0.4, 0.2)));  // 40 cm to the left: over 15 cm
   EXPECT_EQ(slam.stats().scan_doubts, 0);
 }

@@ -170,7 +170,7 @@ bool WallSlam::doubt_heading(const SquareLine& line, double innovation) {
   // A gyro's heading does not drift by degrees unseen; lines near square
   // that it refuses are lines that are not square (cars, sheds, debris:
   // on the mock town route doubting them took the ATE from 0.15 to 1.3 m).
-  if (needed <= 0 || !odometry_heading_) return false;
+  if (needed <= 0 || !heading_from_odometry_alone()) return false;
   const int64_t now = stats_.scans;
   // One wall seen again (as another track) is not another witness: a wall
   // that is simply not square is refused every time it is seen.

@@ -15,7 +15,7 @@
 namespace wallslam::filters {
 
 void WallSlam::doubt_pose_refused_by_scan(const std::vector<Observation>& obs) {
-  if (options_.scan_doubt_max_m <= 0 || !odometry_heading_ || last_step_ > options_.scan_doubt_max_step ||
+  if (options_.scan_doubt_max_m <= 0 || !heading_from_odometry_alone() || last_step_ > options_.scan_doubt_max_step ||
       relocalising())
     return;
   std::vector<std::pair<const Observation*, int>> refused;

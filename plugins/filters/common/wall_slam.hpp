@@ -267,6 +267,14 @@ class WallSlam {
   bool relocalising() const;
   // This scan may add walls: its tilt is known, or map_without_tilt.
   bool may_map() const { return tilt_known_ || options_.map_without_tilt; }
+  // The heading is a log's odometry alone (no gyro at all), not the
+  // odometry bridging an IMU outage: only then may walls that agree against
+  // it doubt it. In an outage the turns are corrected by the slip the gyro
+  // showed and drift little, while the scans' tilt is unknown, so that the
+  // lines are the suspect ones (the mock town route's 100 s outage, seed 10:
+  // two lines 4 deg off square on the cross slope turned the heading by
+  // 4.5 deg, ATE 0.06 -> 0.56 m).
+  bool heading_from_odometry_alone() const { return odometry_heading_ && tilt_known_; }
 
  private:
   // The filter's pose, its covariance and the tilt into a pose or prior
