@@ -126,7 +126,8 @@ namespace {
 // The room, then a heading 4 degrees off that the filter is sure of (its
 // sigma 0.1 degree); `flags` say where the turn came from (none: a gyro's).
 constexpr int32_t kOdometryAlone = msgs::motion_t::FLAG_ODOMETRY_HEADING;
-constexpr int32_t kImuOutage = msgs::motion_t::FLAG_ODOMETRY_HEADING | msgs::motion_t::FLAG_IMU_OUTAGE;
+constexpr int32_t kImuOutage =
+    int32_t{msgs::motion_t::FLAG_ODOMETRY_HEADING} | int32_t{msgs::motion_t::FLAG_IMU_OUTAGE};
 WallSlam room_with_a_confident_heading_error(int32_t flags) {
   WallSlam slam = square_room();
   msgs::motion_t m = stay(1200000, 0.001, geometry::deg2rad(0.1));

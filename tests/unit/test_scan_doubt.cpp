@@ -39,7 +39,8 @@ WallSlam corridor_end(bool doubt = true) {
 // from (none: a gyro's).
 const Eigen::Vector3d kAfterTurn(-0.10, 0.10, 0.2);
 constexpr int32_t kOdometryAlone = msgs::motion_t::FLAG_ODOMETRY_HEADING;
-constexpr int32_t kImuOutage = msgs::motion_t::FLAG_ODOMETRY_HEADING | msgs::motion_t::FLAG_IMU_OUTAGE;
+constexpr int32_t kImuOutage =
+    int32_t{msgs::motion_t::FLAG_ODOMETRY_HEADING} | int32_t{msgs::motion_t::FLAG_IMU_OUTAGE};
 void turn_with_an_unmodelled_shift(WallSlam& slam, int32_t flags) {
   msgs::motion_t m = stay(1200000, 0.01, 0.0017);
   m.dtheta = kAfterTurn.z();
