@@ -138,28 +138,45 @@ TEST(Avoidance, CommandsStayWithinTheLimits) {
   EXPECT_DOUBLE_EQ(behind.v, 0.0);  // turn first
   EXPECT_NEAR(std::abs(behind.w), 0.9, 1e-9);
   // A wall right ahead: no forward speed.
-  EXPECT_DOUBLE_EQ(a.steer({10, 0}, {{0.5, 0.0}, {0.5, 0.2}}, {}).v, 0.0);
+  EXPECT_LE(a.steer({10, 0}, {{0.5, 0.0}, {0.5, 0.2}}, {}).v, 0.0);
 }
 
 TEST(Avoidance, TurnsOnTheSpotOnlyWhereTheCornersSweepClear) {
-  AvoidanceOptions o;
-  o.sweep_radius = 0.75;
+  AvoidanceOptions o;  // a body 1.05 m by 0.80 m about its turning axis
   o.max_turn_rate = 0.9;
   const Avoidance a(o);
   // Nothing near: the turn, within the limits.
   const Command free = a.turn(2.0, {{3.0, 0.0}}, {});
   EXPECT_DOUBLE_EQ(free.v, 0.0);
   EXPECT_NEAR(free.w, 0.9, 1e-12);
-  // A bench the sonar sees by the front corner: back off first, no turn.
+  // A bench the sonar sees beside the front left corner, which a turn to
+  // the left swings into: back off first, no turn.
   const Command back = a.turn(0.6, {}, {{0.45, 0.45}});
   EXPECT_LT(back.v, 0.0);
   EXPECT_DOUBLE_EQ(back.w, 0.0);
-  // Behind the rear corner: forward.
-  EXPECT_GT(a.turn(0.6, {{-0.5, -0.4}}, {}).v, 0.0);
-  // Something as close on the way out too: turning is all there is.
-  const Command boxed = a.turn(0.6, {{0.45, 0.45}}, {{-0.6, 0.2}});
-  EXPECT_DOUBLE_EQ(boxed.v, 0.0);
-  EXPECT_NEAR(boxed.w, 0.6, 1e-12);
+  // Beside the rear right corner, which a turn to the left swings into: forward.
+  EXPECT_GT(a.turn(0.6, {{-0.45, -0.45}}, {}).v, 0.0);
+  // The same two, turning to the right: those corners swing away.
+  EXPECT_NEAR(a.turn(-0.6, {{0.45, 0.45}, {-0.45, -0.45}}, {}).w, -0.6, 1e-12);
+  // Beside the body's middle but beyond what its corners reach: the turn.
+  EXPECT_NEAR(a.turn(0.6, {{0.0, 0.75}}, {}).w, 0.6, 1e-12);
+}
+
+TEST(Avoidance, BoxedInItTurnsTheWayThatIsClearOrWaits) {
+  const Avoidance a(AvoidanceOptions{});
+  // Something just ahead and just behind (no room to edge along), and by
+  // the front left corner: a turn to the left would sweep into it; to the
+  // right is clear.
+  const std::vector<Vec2> boxed = {{0.45, 0.45}, {0.56, 0.0}, {-0.56, 0.0}};
+  const Command right = a.turn(0.6, boxed, {});
+  EXPECT_DOUBLE_EQ(right.v, 0.0);
+  EXPECT_NEAR(right.w, -0.6, 1e-12);
+  // By the front right corner too: it stays put rather than sweep into anything.
+  std::vector<Vec2> shut = boxed;
+  shut.push_back({0.45, -0.45});
+  const Command none = a.turn(0.6, shut, {});
+  EXPECT_DOUBLE_EQ(none.v, 0.0);
+  EXPECT_DOUBLE_EQ(none.w, 0.0);
 }
 
 TEST(Avoidance, ASonarEchoIsAheadIfItsConeReachesAhead) {
@@ -188,6 +205,30 @@ TEST(ObstacleMemory, CarriesPointsByTheMotionAndReplacesWhatTheScanCovers) {
   const auto left = m.points();
   ASSERT_EQ(left.size(), 1u);  // (0.5, 3) moved to (-1.5, 3): behind, kept
   EXPECT_TRUE(left[0].isApprox(Vec2(-1.5, 3), 1e-9));
+}
+
+TEST(ObstacleMemory, ASonarClearsItsOwnConeAsItSeesItNotBearingsFromTheCentre) {
+  ObstacleMemory m(6);
+  // A bench seen 0.12 m ahead of the front right corner's sonar (at (0.5,
+  // -0.4), looking 45 degrees right), and a post straight out in its cone.
+  const Vec2 bench(0.62, -0.40), post(1.5, -1.4);
+  m.replace(-M_PI, M_PI, {bench, post});
+  // That sonar now hears nothing within 6 m: the post, in its cone, is
+  // gone; the bench, within the body's reach (0.75 m) beside the sonar and
+  // out of its cone, though on a bearing from the centre the cone spans,
+  // stays.
+  m.replace_cone({0.5, -0.4}, -M_PI / 4, M_PI / 12, 6.0, std::nullopt, 0.75);
+  const auto left = m.points();
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_TRUE(left[0].isApprox(bench, 1e-12));
+  // An echo at 1 m: it is put; beyond the body's reach the cone's bearings
+  // from the centre are cleared as a scan clears its own (the post's bin).
+  m.replace(-M_PI, M_PI, {bench, post});
+  m.replace_cone({0.5, -0.4}, -M_PI / 4, M_PI / 12, 1.0, Vec2(1.2, -1.1), 0.75);
+  const auto now = m.points();
+  ASSERT_EQ(now.size(), 2u);
+  EXPECT_TRUE(now[0].isApprox(bench, 1e-12) || now[1].isApprox(bench, 1e-12));
+  EXPECT_TRUE(now[0].isApprox(Vec2(1.2, -1.1), 1e-12) || now[1].isApprox(Vec2(1.2, -1.1), 1e-12));
 }
 
 TEST(Choices, SixSectorsBecomeAtMostFourTurnsByTheirBearing) {

@@ -58,23 +58,58 @@ Command Avoidance::steer(const Vec2& goal, const std::vector<Vec2>& laser, const
   c.v = o_.max_speed * std::max(0.0, std::cos(error)) * slow;
   // Nothing to gain by creeping at the goal.
   if (goal.norm() < 0.3) c.v = std::min(c.v, goal.norm());
+  // Barely moving, it turns on the spot (a goal behind, a wall ahead): its
+  // corners sweep as in a turn (mock town, frontier, seed 1: the building
+  // corner beside the rear one, three times).
+  if (c.v < o_.edge_speed && c.w != 0) {
+    const Command t = turn(c.w, laser, sonar);
+    if (t.w != c.w) return t;
+  }
   return c;
+}
+
+bool Avoidance::in_body(const Vec2& p, double angle, double margin) const {
+  const Vec2 q = Eigen::Rotation2Dd(-angle) * p;
+  return std::abs(q.x()) <= o_.body_half_length + margin && std::abs(q.y()) <= o_.body_half_width + margin;
+}
+
+bool Avoidance::turn_touches(double angle, const std::vector<Vec2>& points) const {
+  constexpr double kStep = 0.035;  // rad: a corner moves under 3 cm per step
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(angle) / kStep)));
+  for (const Vec2& p : points) {
+    const double margin = in_body(p, 0, o_.sweep_margin) ? 0.0 : o_.sweep_margin;
+    for (int k = 1; k <= steps; ++k)
+      if (in_body(p, angle * k / steps, margin)) return true;
+  }
+  return false;
+}
+
+bool Avoidance::move_touches(double step, const std::vector<Vec2>& points) const {
+  for (const Vec2& p : points)
+    if (in_body(p - Vec2(step, 0), 0, 0.5 * o_.sweep_margin)) return true;
+  return false;
 }
 
 Command Avoidance::turn(double rate, const std::vector<Vec2>& laser, const std::vector<Vec2>& sonar) const {
   const Command spin{0.0, std::clamp(rate, -o_.max_turn_rate, o_.max_turn_rate)};
-  // The nearest return inside the sweep, and whether the way away from it
-  // (ahead or behind) has one inside the sweep too.
-  std::optional<Vec2> nearest;
+  // Only returns the turning body can reach matter.
+  std::vector<Vec2> near;
+  const double reach = std::hypot(o_.body_half_length, o_.body_half_width) + o_.sweep_margin;
   for_each_in_the_way(laser, sonar, [&](const Vec2& p) {
-    if (p.norm() < o_.sweep_radius && (!nearest || p.norm() < nearest->norm())) nearest = p;
+    if (p.norm() < reach) near.push_back(p);
   });
-  if (!nearest || std::abs(nearest->x()) < 1e-6) return spin;
-  const double away = nearest->x() > 0 ? -1.0 : 1.0;
-  bool boxed = false;
-  for_each_in_the_way(laser, sonar, [&](const Vec2& p) { boxed = boxed || (p.norm() < o_.sweep_radius && p.x() * away > 0); });
-  if (boxed) return spin;
-  return {away * std::min(o_.edge_speed, o_.max_speed), 0.0};
+  const double ahead = spin.w >= 0 ? o_.turn_lookahead : -o_.turn_lookahead;
+  if (near.empty() || !turn_touches(ahead, near)) return spin;
+  // Make room along the heading: away from the nearest return first.
+  const Vec2 nearest = *std::min_element(near.begin(), near.end(), [](const Vec2& a, const Vec2& b) {
+    return a.norm() < b.norm();
+  });
+  const double away = nearest.x() > 0 ? -1.0 : 1.0;
+  const double speed = std::min(o_.edge_speed, o_.max_speed);
+  for (const double dir : {away, -away})
+    if (!move_touches(dir * 0.1, near)) return {dir * speed, 0.0};
+  if (!turn_touches(-ahead, near)) return {0.0, -spin.w};
+  return {};
 }
 
 }  // namespace wallslam::explore

@@ -27,7 +27,10 @@ struct AvoidanceOptions {
   double turn_gain = 1.5;       // rad/s per rad of heading error
   double slow_radius = 1.5;     // m: below this clearance the speed falls linearly to 0 at min_clearance
   double min_clearance = 0.55;  // m from the robot's centre: stop going forward
-  double sweep_radius = 0.75;   // m: what turning on the spot sweeps (the body's half-diagonal and a margin)
+  double body_half_length = 0.525;  // m: the footprint about the turning axis, for the sweep
+  double body_half_width = 0.40;    // m
+  double sweep_margin = 0.08;       // m kept between the turning body and what it passes
+  double turn_lookahead = 0.35;     // rad of the turn checked ahead (about half a second of it)
   double edge_speed = 0.15;     // m/s: moving out of the way before turning on the spot
   double sonar_half_cone = 0;   // rad: an echo lies somewhere on its cone's arc, this far either side
 };
@@ -43,12 +46,16 @@ class Avoidance {
   double goal_pull() const;
   // Push of the returns (robot frame), each vector pointing away from them.
   Vec2 push(const std::vector<Vec2>& laser, const std::vector<Vec2>& sonar) const;
-  // Steering towards `goal` (robot frame) among the returns.
+  // Steering towards `goal` (robot frame) among the returns; where that
+  // is nearly a turn on the spot, with the turn's care for the corners.
   Command steer(const Vec2& goal, const std::vector<Vec2>& laser, const std::vector<Vec2>& sonar) const;
-  // Turning on the spot by `rate` (sign: direction), within the limits;
-  // first, while a return lies within the sweep radius (the robot drives up
-  // to `min_clearance` of things, and its corners reach further), straight
-  // away from the nearest one, unless something is as close on that side.
+  // Turning on the spot by `rate` (sign: direction), within the limits,
+  // where the body's corners, turned through the next `turn_lookahead`,
+  // keep `sweep_margin` from every return (the robot drives up to
+  // `min_clearance` of things, and its corners reach further). Where they
+  // would not: straight ahead or back a little, whichever way the body is
+  // clear (away from the nearest return first); else the other way round,
+  // if that sweep is clear; else nothing, until something changes.
   Command turn(double rate, const std::vector<Vec2>& laser, const std::vector<Vec2>& sonar) const;
 
  private:
@@ -57,6 +64,16 @@ class Avoidance {
   // says how far, not where across the cone).
   template <class F>
   void for_each_in_the_way(const std::vector<Vec2>& laser, const std::vector<Vec2>& sonar, F&& f) const;
+  // Whether `p` (robot frame) lies within the body, turned by `angle` and
+  // grown by `margin`.
+  bool in_body(const Vec2& p, double angle, double margin) const;
+  // Whether the body, turned through `angle` (sign: direction), comes
+  // within the margin of one of `points` (near ones only) it is clear of
+  // now; points within the margin already must stay off the bare body.
+  bool turn_touches(double angle, const std::vector<Vec2>& points) const;
+  // Whether the body, moved straight by `step` (m, sign: direction), holds
+  // one of `points`.
+  bool move_touches(double step, const std::vector<Vec2>& points) const;
   AvoidanceOptions o_;
 };
 

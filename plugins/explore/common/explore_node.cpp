@@ -40,6 +40,7 @@ SurroundingsOptions surroundings_options(const ExploreParams& p, const core::Rob
   s.grid.free_range = p.free_range;
   s.laser_range = robot.laser.range_max;
   s.sonar_range = robot.sonar.range_max;
+  s.body_reach = 0.5 * std::hypot(robot.base.length, robot.base.width) + 0.1;
   s.ground_clearance = p.ground_clearance;
   s.fat_width = p.fat_width;
   s.fat_length = robot.laser.range_max;
@@ -54,7 +55,8 @@ MotionOptions motion_options(const ExploreParams& p, const core::RobotModel& rob
   a.sonar_weight = p.sonar_weight;
   a.max_speed = std::min(p.max_speed, robot.base.max_speed);
   a.max_turn_rate = robot.base.max_turn_rate;
-  a.sweep_radius = 0.5 * std::hypot(robot.base.length, robot.base.width) + 0.1;
+  a.body_half_length = 0.5 * robot.base.length;
+  a.body_half_width = 0.5 * robot.base.width;
   a.min_clearance = 0.5 * robot.base.length + 0.1;
   a.sonar_half_cone = 0.5 * robot.sonar.cone;
   a.beam_spacing = robot.laser.beams > 1 ? robot.laser.fov / (robot.laser.beams - 1) : 0.0174533;

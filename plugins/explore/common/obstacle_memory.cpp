@@ -35,6 +35,28 @@ void ObstacleMemory::replace(double from, double to, const std::vector<Vec2>& po
   for (const auto& p : points) put(p);
 }
 
+void ObstacleMemory::replace_cone(const Vec2& apex, double direction, double half_angle, double range,
+                                  const std::optional<Vec2>& echo, double near) {
+  // The bins `replace` would clear: the cone's bearings from the centre.
+  const Vec2 tip = apex + range * Vec2(std::cos(direction), std::sin(direction));
+  const double bearing = std::atan2(tip.y(), tip.x());
+  std::array<bool, kBins> spanned{};
+  const int first = bin_of(bearing - half_angle);
+  const int count = static_cast<int>(std::ceil(geometry::rad2deg(2 * half_angle))) + 1;
+  for (int k = 0; k < count && k < kBins; ++k) spanned[static_cast<std::size_t>((first + k) % kBins)] = true;
+  for (std::size_t i = 0; i < bins_.size(); ++i) {
+    auto& b = bins_[i];
+    if (!b) continue;
+    if (b->norm() >= near) {
+      if (spanned[i]) b.reset();
+      continue;
+    }
+    const Vec2 d = *b - apex;
+    if (std::abs(geometry::angle_diff(std::atan2(d.y(), d.x()), direction)) <= half_angle && d.norm() < range) b.reset();
+  }
+  if (echo) put(*echo);
+}
+
 std::vector<Vec2> ObstacleMemory::points() const {
   std::vector<Vec2> out;
   for (const auto& b : bins_)

@@ -27,6 +27,16 @@ class ObstacleMemory {
   // bins are replaced by `points` (robot frame; none = free).
   void replace(double from, double to, const std::vector<Vec2>& points);
   void clear_bin_range(double from, double to);
+  // A reading from a sensor at `apex` (robot frame) looking along
+  // `direction` over +-`half_angle` that saw nothing nearer than `range`,
+  // and its `echo` if any, which is put. Within `near` of the robot's
+  // centre only what lies inside that cone as the sensor sees it, and
+  // nearer than `range`, is gone: an obstacle beside a sonar on the body's
+  // corner, out of its cone though on a bearing from the centre the cone
+  // spans, is still there. Further out, the bins of the cone's bearings
+  // from the centre are cleared, as `replace` does.
+  void replace_cone(const Vec2& apex, double direction, double half_angle, double range,
+                    const std::optional<Vec2>& echo, double near);
 
   // Every remembered point (robot frame).
   std::vector<Vec2> points() const;

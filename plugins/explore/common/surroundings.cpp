@@ -19,16 +19,20 @@ void Surroundings::hold_scan(const msgs::laser_scan_t& m) {
 
 void Surroundings::insert_sonar(const msgs::sonar_ring_t& m) {
   mark_sonar_echoes(m);
-  // Each sonar's cone, as seen from the robot's centre, now holds its echo
-  // or nothing: echoes are replaced, not piled up.
+  // Each sonar's cone now holds its echo or nothing: echoes are replaced,
+  // not piled up. Within the body's reach, the cone as the sonar sees it
+  // (cleared by bearing from the robot's centre, a bench a corner sonar had
+  // seen was forgotten once it lay beside that sonar, and the turn on the
+  // spot swept the body's corner into it: lab, frontier, seed 6).
   for (int i = 0; i < m.n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const double r = m.ranges[k];
     const bool echo = std::isfinite(r) && r > 0 && r < m.range_max;
     const Pose2 mount{m.sensor_x[k], m.sensor_y[k], m.sensor_yaw[k]};
-    const Vec2 tip = mount.transform({echo ? r : static_cast<double>(m.range_max), 0.0});
-    const double bearing = std::atan2(tip.y(), tip.x()), half = 0.5 * m.cone_angle;
-    sonar_.replace(bearing - half, bearing + half, echo ? std::vector<Vec2>{tip} : std::vector<Vec2>{});
+    const double reach = echo ? r : static_cast<double>(m.range_max);
+    const Vec2 tip = mount.transform({reach, 0.0});
+    sonar_.replace_cone(mount.position(), mount.theta, 0.5 * m.cone_angle, reach,
+                        echo ? std::optional<Vec2>(tip) : std::nullopt, o_.body_reach);
   }
 }
 

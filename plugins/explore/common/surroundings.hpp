@@ -25,6 +25,7 @@ struct SurroundingsOptions {
   GridOptions grid;
   double laser_range = 40;     // m: the laser memory's reach
   double sonar_range = 5;      // m: the sonar memory's reach
+  double body_reach = 0.75;    // m: what the body's corners sweep turning on the spot, and a margin
   double ground_clearance = 0.15;  // m: returns lower above the ground are the ground
   double fat_width = 3;        // m
   double fat_length = 40;      // m: longest fat scan
