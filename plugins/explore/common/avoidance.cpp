@@ -61,10 +61,8 @@ Command Avoidance::steer(const Vec2& goal, const std::vector<Vec2>& laser, const
   // Barely moving, it turns on the spot (a goal behind, a wall ahead): its
   // corners sweep as in a turn (mock town, frontier, seed 1: the building
   // corner beside the rear one, three times).
-  if (c.v < o_.edge_speed && c.w != 0) {
-    const Command t = turn(c.w, laser, sonar);
-    if (t.w != c.w) return t;
-  }
+  if (c.v < o_.edge_speed && c.w != 0)
+    if (const auto room = make_room_to_turn(c.w, laser, sonar)) return *room;
   return c;
 }
 
@@ -90,26 +88,32 @@ bool Avoidance::move_touches(double step, const std::vector<Vec2>& points) const
   return false;
 }
 
-Command Avoidance::turn(double rate, const std::vector<Vec2>& laser, const std::vector<Vec2>& sonar) const {
-  const Command spin{0.0, std::clamp(rate, -o_.max_turn_rate, o_.max_turn_rate)};
+std::optional<Command> Avoidance::make_room_to_turn(double w, const std::vector<Vec2>& laser,
+                                                    const std::vector<Vec2>& sonar) const {
   // Only returns the turning body can reach matter.
   std::vector<Vec2> near;
   const double reach = std::hypot(o_.body_half_length, o_.body_half_width) + o_.sweep_margin;
   for_each_in_the_way(laser, sonar, [&](const Vec2& p) {
     if (p.norm() < reach) near.push_back(p);
   });
-  const double ahead = spin.w >= 0 ? o_.turn_lookahead : -o_.turn_lookahead;
-  if (near.empty() || !turn_touches(ahead, near)) return spin;
-  // Make room along the heading: away from the nearest return first.
+  const double ahead = w >= 0 ? o_.turn_lookahead : -o_.turn_lookahead;
+  if (near.empty() || !turn_touches(ahead, near)) return std::nullopt;
+  // Along the heading: away from the nearest return first.
   const Vec2 nearest = *std::min_element(near.begin(), near.end(), [](const Vec2& a, const Vec2& b) {
     return a.norm() < b.norm();
   });
   const double away = nearest.x() > 0 ? -1.0 : 1.0;
   const double speed = std::min(o_.edge_speed, o_.max_speed);
   for (const double dir : {away, -away})
-    if (!move_touches(dir * 0.1, near)) return {dir * speed, 0.0};
-  if (!turn_touches(-ahead, near)) return {0.0, -spin.w};
-  return {};
+    if (!move_touches(dir * 0.1, near)) return Command{dir * speed, 0.0};
+  if (!turn_touches(-ahead, near)) return Command{0.0, -w};
+  return Command{};
+}
+
+Command Avoidance::turn(double rate, const std::vector<Vec2>& laser, const std::vector<Vec2>& sonar) const {
+  const Command spin{0.0, std::clamp(rate, -o_.max_turn_rate, o_.max_turn_rate)};
+  if (const auto room = make_room_to_turn(spin.w, laser, sonar)) return *room;
+  return spin;
 }
 
 }  // namespace wallslam::explore

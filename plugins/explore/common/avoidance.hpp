@@ -9,6 +9,7 @@
 // as the heading error grows and as obstacles get close.
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 namespace wallslam::explore {
@@ -64,6 +65,11 @@ class Avoidance {
   // says how far, not where across the cone).
   template <class F>
   void for_each_in_the_way(const std::vector<Vec2>& laser, const std::vector<Vec2>& sonar, F&& f) const;
+  // What to do instead of turning on the spot at `w` (sign: direction)
+  // where that would sweep the body's corners into something (see
+  // `turn`); nothing where the turn is clear.
+  std::optional<Command> make_room_to_turn(double w, const std::vector<Vec2>& laser,
+                                           const std::vector<Vec2>& sonar) const;
   // Whether `p` (robot frame) lies within the body, turned by `angle` and
   // grown by `margin`.
   bool in_body(const Vec2& p, double angle, double margin) const;
