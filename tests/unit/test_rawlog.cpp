@@ -193,6 +193,29 @@ TEST(Rawlog, ALengthFieldAskingForGigabytesIsAnErrorNotAnExhaustedMachine) {
   EXPECT_GE(r.observations, 200);
 }
 
+// Found by the rawlog fuzzer: a sensory frame whose count of observations
+// is corrupted to hundreds of millions. MRPT makes room for that many before
+// reading one (within the memory budget; 35 s under AddressSanitizer). It
+// is refused before MRPT reads the record.
+TEST(Rawlog, ASensoryFrameClaimingMillionsOfObservationsIsRefusedAtOnce) {
+  if (wallslam::test::sena_rawlog().empty()) GTEST_SKIP() << "mrpt-common datasets not installed";
+  TempDir dir("rawlog_count");
+  std::string bytes = wallslam::test::run_shell("gzip -dc '" + wallslam::test::sena_rawlog().string() + "'").out;
+  const std::string frame = std::string(1, static_cast<char>(0x80 | 13)) + "CSensoryFrame";
+  std::size_t at = bytes.find(frame);
+  for (int k = 0; k < 10 && at != std::string::npos; ++k) at = bytes.find(frame, at + 1);  // the 11th frame
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t count = at + frame.size() + 1;  // after the version byte
+  for (int i = 0; i < 4; ++i) bytes[count + static_cast<std::size_t>(i)] = static_cast<char>(i == 3 ? 0x2f : 0x01);
+  wallslam::test::write_file(dir / "count.rawlog", bytes);
+  const auto r = read_until_error(dir / "count.rawlog");
+  EXPECT_NE(r.error.find("(byte " + std::to_string(at) + "): corrupt rawlog record: a CSensoryFrame of 788594945 "
+                         "objects (at most 65536)"),
+            std::string::npos)
+      << r.error;
+  EXPECT_GE(r.observations, 10);
+}
+
 TEST(Rawlog, AReaderLeftUnfinishedEndsItsDecoder) {
   if (wallslam::test::sena_rawlog().empty()) GTEST_SKIP() << "mrpt-common datasets not installed";
   for (int i = 0; i < 50; ++i) {

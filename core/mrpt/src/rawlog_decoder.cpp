@@ -13,6 +13,8 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <optional>
+#include <string>
 #include <new>
 
 #include "wallslam/error.hpp"
@@ -64,23 +66,22 @@ class GzReadStream : public mrpt::io::CStream {
     if (gz_) gzclose(gz_);
   }
   size_t Read(void* buffer, size_t count) override {
-    size_t done = 0;
     auto* out = static_cast<uint8_t*>(buffer);
-    while (done < count && !at_end_) {
-      const unsigned chunk = static_cast<unsigned>(std::min<size_t>(count - done, 1u << 30));
-      const int n = gzread(gz_, out + done, chunk);
-      if (n <= 0) {
-        int err = Z_OK;
-        gzerror(gz_, &err);
-        truncated_ = n < 0 || err == Z_BUF_ERROR;
-        corrupt_ = n < 0 && err != Z_BUF_ERROR;
-        at_end_ = true;
-        break;
-      }
-      done += static_cast<size_t>(n);
-    }
+    size_t done = std::min(count, lookahead_.size());
+    std::copy_n(lookahead_.begin(), done, out);
+    lookahead_.erase(0, done);
+    done += read_file(out + done, count - done);
     position_ += done;
     return done;
+  }
+  // The next `count` bytes (fewer at the end of the data), left to be read.
+  std::string peek(size_t count) {
+    if (lookahead_.size() < count) {
+      std::string more(count - lookahead_.size(), '\0');
+      more.resize(read_file(more.data(), more.size()));
+      lookahead_ += more;
+    }
+    return lookahead_.substr(0, count);
   }
   size_t Write(const void*, size_t) override { return 0; }
   uint64_t Seek(int64_t, mrpt::io::CStream::TSeekOrigin) override { return position_; }
@@ -88,6 +89,7 @@ class GzReadStream : public mrpt::io::CStream {
   uint64_t getPosition() const override { return position_; }
   // True once no byte is left (peeks one byte ahead).
   bool at_end() {
+    if (!lookahead_.empty()) return false;
     if (at_end_) return true;
     const int c = gzgetc(gz_);
     if (c < 0) {
@@ -109,10 +111,49 @@ class GzReadStream : public mrpt::io::CStream {
   }
 
  private:
+  size_t read_file(void* buffer, size_t count) {
+    size_t done = 0;
+    auto* out = static_cast<uint8_t*>(buffer);
+    while (done < count && !at_end_) {
+      const unsigned chunk = static_cast<unsigned>(std::min<size_t>(count - done, 1u << 30));
+      const int n = gzread(gz_, out + done, chunk);
+      if (n <= 0) {
+        int err = Z_OK;
+        gzerror(gz_, &err);
+        truncated_ = n < 0 || err == Z_BUF_ERROR;
+        corrupt_ = n < 0 && err != Z_BUF_ERROR;
+        at_end_ = true;
+        break;
+      }
+      done += static_cast<size_t>(n);
+    }
+    return done;
+  }
+
   gzFile gz_ = nullptr;
+  std::string lookahead_;  // read from the file, not yet by MRPT
   uint64_t position_ = 0;
   bool at_end_ = false, truncated_ = false, corrupt_ = false;
 };
+
+// A record that holds other objects (a sensory frame its observations, an
+// action collection its actions) says first how many: MRPT makes room for
+// that many before reading one. Real frames hold a few; a corrupted count of
+// millions is refused here, before MRPT spends the memory budget on it
+// (within the budget, that took 35 s under AddressSanitizer; fuzzing found it).
+constexpr uint32_t kMaxObjectsPerRecord = 65536;
+static std::optional<std::string> implausible_count(const std::string& head) {
+  if (head.empty() || !(static_cast<uint8_t>(head[0]) & 0x80)) return std::nullopt;
+  const std::size_t name_length = static_cast<uint8_t>(head[0]) & 0x7F;
+  if (head.size() < 1 + name_length + 1 + 4) return std::nullopt;
+  const std::string name = head.substr(1, name_length);
+  if (name != "CSensoryFrame" && name != "CActionCollection") return std::nullopt;
+  uint32_t count = 0;
+  for (int i = 3; i >= 0; --i) count = (count << 8) | static_cast<uint8_t>(head[1 + name_length + 1 + i]);
+  if (count <= kMaxObjectsPerRecord) return std::nullopt;
+  return "corrupt rawlog record: a " + name + " of " + std::to_string(count) + " objects (at most " +
+         std::to_string(kMaxObjectsPerRecord) + ")";
+}
 
 struct RawlogDecoder::Impl {
   GzReadStream in;
@@ -156,6 +197,8 @@ bool RawlogDecoder::read_record() {
     return false;
   }
   if (on_record) on_record(offset);
+  // The longest class name (127 characters), its version and a count.
+  if (const auto bad = implausible_count(impl_->in.peek(1 + 127 + 1 + 4))) throw InputError(where(), *bad);
   mrpt::serialization::CSerializable::Ptr object;
   try {
     auto archive = mrpt::serialization::archiveFrom(impl_->in);
