@@ -54,41 +54,42 @@ msgs::wall_observations_t corridor_seen_from(const Eigen::Vector3d& pose) {
                         observe(pose, {-2, -1.5}, {5, -1.5}, 2, false)});
 }
 
+// The corridor's end, the turn (its source in `flags`), then the three walls
+// seen from where the robot really is; `doubt`: whether the scan doubt is on.
+WallSlam corridor_seen_after_the_turn(int32_t flags, bool doubt = true) {
+  WallSlam slam = corridor_end(doubt);
+  turn_with_an_unmodelled_shift(slam, flags);
+  slam.observe_walls(corridor_seen_from(kAfterTurn));
+  return slam;
+}
+
 double position_error(const WallSlam& slam, const Eigen::Vector3d& truth) {
   return (slam.backend().pose().head<2>() - truth.head<2>()).norm();
 }
 
 TEST(ScanDoubt, WallsThatAllRefuseOneSmallShiftGrowThePosesCovarianceAndThenFit) {
-  WallSlam slam = corridor_end();
-  turn_with_an_unmodelled_shift(slam, kOdometryAlone);
-  slam.observe_walls(corridor_seen_from(kAfterTurn));
+  const WallSlam slam = corridor_seen_after_the_turn(kOdometryAlone);
   EXPECT_EQ(slam.stats().scan_doubts, 1);
   EXPECT_EQ(slam.stats().wall_updates, 3);
   EXPECT_LT(position_error(slam, kAfterTurn), 0.02);
 }
 
 TEST(ScanDoubt, WithoutItTheWallsAreRefused) {
-  WallSlam slam = corridor_end(false);
-  turn_with_an_unmodelled_shift(slam, kOdometryAlone);
-  slam.observe_walls(corridor_seen_from(kAfterTurn));
+  const WallSlam slam = corridor_seen_after_the_turn(kOdometryAlone, false);
   EXPECT_EQ(slam.stats().scan_doubts, 0);
   EXPECT_EQ(slam.stats().wall_updates, 0);
   EXPECT_GT(position_error(slam, kAfterTurn), 0.07);
 }
 
 TEST(ScanDoubt, AGyrosTurnIsNotDoubted) {
-  WallSlam slam = corridor_end();
-  turn_with_an_unmodelled_shift(slam, 0);
-  slam.observe_walls(corridor_seen_from(kAfterTurn));
+  const WallSlam slam = corridor_seen_after_the_turn(0);
   EXPECT_EQ(slam.stats().scan_doubts, 0);
 }
 
 TEST(ScanDoubt, NorTheOdometrysTurnThatBridgesAnImuOutage) {
   // In an outage the scans' tilt is unknown: walls that refuse the pose
   // are as likely lines the unknown tilt bent.
-  WallSlam slam = corridor_end();
-  turn_with_an_unmodelled_shift(slam, kImuOutage);
-  slam.observe_walls(corridor_seen_from(kAfterTurn));
+  const WallSlam slam = corridor_seen_after_the_turn(kImuOutage);
   EXPECT_EQ(slam.stats().scan_doubts, 0);
   EXPECT_EQ(slam.stats().wall_updates, 0);
 }
