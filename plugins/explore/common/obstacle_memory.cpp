@@ -25,9 +25,14 @@ void ObstacleMemory::move(const geometry::Pose2& delta) {
     if (b) put(delta.inverse_transform(*b));
 }
 
-void ObstacleMemory::clear_bin_range(double from, double to) {
+template <class F>
+void ObstacleMemory::for_each_bin(double from, double to, F&& f) {
   const int a = bin_of(from), n = static_cast<int>(std::ceil(geometry::rad2deg(to - from))) + 1;
-  for (int k = 0; k < n && k < kBins; ++k) bins_[static_cast<std::size_t>((a + k) % kBins)].reset();
+  for (int k = 0; k < n && k < kBins; ++k) f(static_cast<std::size_t>((a + k) % kBins));
+}
+
+void ObstacleMemory::clear_bin_range(double from, double to) {
+  for_each_bin(from, to, [&](std::size_t i) { bins_[i].reset(); });
 }
 
 void ObstacleMemory::replace(double from, double to, const std::vector<Vec2>& points) {
@@ -41,9 +46,7 @@ void ObstacleMemory::replace_cone(const Vec2& apex, double direction, double hal
   const Vec2 tip = apex + range * Vec2(std::cos(direction), std::sin(direction));
   const double bearing = std::atan2(tip.y(), tip.x());
   std::array<bool, kBins> spanned{};
-  const int first = bin_of(bearing - half_angle);
-  const int count = static_cast<int>(std::ceil(geometry::rad2deg(2 * half_angle))) + 1;
-  for (int k = 0; k < count && k < kBins; ++k) spanned[static_cast<std::size_t>((first + k) % kBins)] = true;
+  for_each_bin(bearing - half_angle, bearing + half_angle, [&](std::size_t i) { spanned[i] = true; });
   for (std::size_t i = 0; i < bins_.size(); ++i) {
     auto& b = bins_[i];
     if (!b) continue;

@@ -43,6 +43,9 @@ class ObstacleMemory {
 
  private:
   static int bin_of(double bearing);
+  // Calls `f` with the index of every bin over bearings [from, to].
+  template <class F>
+  static void for_each_bin(double from, double to, F&& f);
   void put(const Vec2& p);
   std::array<std::optional<Vec2>, kBins> bins_{};  // the nearest return in each bin
   double max_range_;
