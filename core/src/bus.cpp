@@ -49,13 +49,17 @@ class LcmLogWriter {
 struct BusSubscriber {
   Bus::Handler handler;
   Bus::AnyHandler any;
+  std::string channel;  // exact name; empty with `any`: every channel
+
+  bool hears(const std::string& c) const { return any ? true : channel == c; }
+  void deliver(const char* c, const uint8_t* data, std::size_t size) const {
+    if (handler) handler(data, size);
+    if (any) any(c, data, size);
+  }
 };
 
 static void lcm_dispatch(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
-  auto* sub = static_cast<BusSubscriber*>(user);
-  const auto* data = static_cast<const uint8_t*>(rbuf->data);
-  if (sub->handler) sub->handler(data, rbuf->data_size);
-  if (sub->any) sub->any(channel, data, rbuf->data_size);
+  static_cast<BusSubscriber*>(user)->deliver(channel, static_cast<const uint8_t*>(rbuf->data), rbuf->data_size);
 }
 
 bool is_supported_transport(const std::string& url) {
@@ -117,6 +121,7 @@ Bus::Bus(const std::string& url, const std::string& origin) : url_(url), origin_
     throw InputError(SourceLocation{origin},
                      "unsupported transport '" + url + "': expected memq://, udpm://... or tcpq://...");
   tcpq_ = url.rfind("tcpq://", 0) == 0;
+  if (in_process_) return;
   if (tcpq_) require_tcpq_server(url, origin);
   lcm_ = lcm_create(url.c_str());
   if (!lcm_)
@@ -131,22 +136,36 @@ Bus::~Bus() {
 
 void Bus::publish(const std::string& channel, const void* data, std::size_t size) {
   check_connected();
+  if (in_process_) {
+    const auto* bytes = static_cast<const uint8_t*>(data);
+    std::vector<uint8_t> copy;
+    if (!spare_.empty()) {
+      copy = std::move(spare_.back());
+      spare_.pop_back();
+    }
+    copy.assign(bytes, bytes + size);
+    queue_.push_back(QueuedMessage{channel, std::move(copy)});
+    ++published_;
+    return;
+  }
   if (lcm_publish(lcm_, channel.c_str(), data, static_cast<unsigned>(size)) != 0)
     throw std::runtime_error("LCM failed to publish on " + channel + " (" + url_ + ")");
   ++published_;
 }
 
 void Bus::subscribe(const std::string& channel, Handler handler) {
-  auto sub = std::make_unique<BusSubscriber>(BusSubscriber{std::move(handler), nullptr});
+  auto sub = std::make_unique<BusSubscriber>(BusSubscriber{std::move(handler), nullptr, channel});
   // LCM takes a regular expression; channel names are plain words here.
-  keep_every_message(lcm_subscribe(lcm_, channel.c_str(), lcm_dispatch, sub.get()));
+  if (!in_process_) keep_every_message(lcm_subscribe(lcm_, channel.c_str(), lcm_dispatch, sub.get()));
   subscribers_.push_back(std::move(sub));
+  routes_.clear();
 }
 
 void Bus::subscribe_all(AnyHandler handler) {
-  auto sub = std::make_unique<BusSubscriber>(BusSubscriber{nullptr, std::move(handler)});
-  keep_every_message(lcm_subscribe(lcm_, ".*", lcm_dispatch, sub.get()));
+  auto sub = std::make_unique<BusSubscriber>(BusSubscriber{nullptr, std::move(handler), ""});
+  if (!in_process_) keep_every_message(lcm_subscribe(lcm_, ".*", lcm_dispatch, sub.get()));
   subscribers_.push_back(std::move(sub));
+  routes_.clear();
 }
 
 void Bus::check_connected() const {
@@ -156,9 +175,39 @@ void Bus::check_connected() const {
     throw std::runtime_error("lost the connection to the LCM TCP server (" + url_ + ")");
 }
 
+std::shared_ptr<const std::vector<BusSubscriber*>> Bus::route(const std::string& channel) {
+  auto [it, added] = routes_.try_emplace(channel);
+  if (added) {
+    auto subs = std::make_shared<std::vector<BusSubscriber*>>();
+    for (const auto& sub : subscribers_)
+      if (sub->hears(channel)) subs->push_back(sub.get());
+    it->second = std::move(subs);
+  }
+  return it->second;
+}
+
+// One queued message to its subscribers. Taken off the queue first: a
+// handler may publish (onto the queue's end) or subscribe (which resets the
+// routes).
+void Bus::deliver_queued() {
+  QueuedMessage m = std::move(queue_.front());
+  queue_.pop_front();
+  const auto subs = route(m.channel);
+  for (const BusSubscriber* sub : *subs) sub->deliver(m.channel.c_str(), m.data.data(), m.data.size());
+  spare_.push_back(std::move(m.data));
+}
+
 std::size_t Bus::drain() {
   check_connected();
   std::size_t n = 0;
+  if (in_process_) {
+    while (!queue_.empty()) {
+      if (++n > kMaxMessagesPerDrain) throw_runaway();
+      deliver_queued();
+    }
+    delivered_ += n;
+    return n;
+  }
   // Over a network transport, wait a moment of quiet so that messages this
   // process just sent itself have arrived.
   const int quiet_ms = in_process_ ? 0 : 2;
@@ -172,11 +221,15 @@ std::size_t Bus::drain() {
 // (one more message, watched): publishing and delivering pay nothing for it.
 void Bus::throw_runaway() {
   std::string channel = "?";
-  lcm_subscription_t* watch = lcm_subscribe(
-      lcm_, ".*", [](const lcm_recv_buf_t*, const char* c, void* out) { *static_cast<std::string*>(out) = c; },
-      &channel);
-  lcm_handle_timeout(lcm_, 0);
-  lcm_unsubscribe(lcm_, watch);
+  if (in_process_) {
+    channel = queue_.front().channel;
+  } else {
+    lcm_subscription_t* watch = lcm_subscribe(
+        lcm_, ".*", [](const lcm_recv_buf_t*, const char* c, void* out) { *static_cast<std::string*>(out) = c; },
+        &channel);
+    lcm_handle_timeout(lcm_, 0);
+    lcm_unsubscribe(lcm_, watch);
+  }
   throw InputError(SourceLocation{origin_}, "messages keep coming without a source step (" +
                                                 std::to_string(kMaxMessagesPerDrain) + " delivered, still on channel '" +
                                                 channel + "'): a loop of channels whose nodes answer every message?");
@@ -184,6 +237,13 @@ void Bus::throw_runaway() {
 
 bool Bus::handle(int timeout_ms) {
   check_connected();
+  if (in_process_) {
+    // Nothing comes in from elsewhere: no message queued is no message.
+    if (queue_.empty()) return false;
+    deliver_queued();
+    ++delivered_;
+    return true;
+  }
   const bool got = lcm_handle_timeout(lcm_, timeout_ms) > 0;
   if (got) ++delivered_;
   return got;

@@ -1,15 +1,22 @@
 #pragma once
-// The message bus: one LCM instance per process.
+// The message bus: LCM-encoded messages on named channels.
 //
 // memq:// (the default) is one process, one thread: published messages are
 // queued and delivered by drain(), which the runner calls after every source
-// step, so a run is deterministic. udpm:// and tcpq:// carry the same channels
-// between processes (see runner.hpp for how a split run is coordinated).
+// step, so a run is deterministic. The bus keeps that queue itself, first in
+// first out across channels, each message handed to its channel's
+// subscribers in the order they subscribed (as LCM's memq provider does; that
+// provider also writes, selects and reads a pipe for every message, a
+// quarter of a second of syscalls on a 20-minute drive). udpm:// and tcpq://
+// are LCM's, and carry the same channels between processes (see runner.hpp
+// for how a split run is coordinated).
 
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "wallslam/messages.hpp"
@@ -71,12 +78,21 @@ class Bus {
   uint64_t messages_delivered() const { return delivered_; }
 
  private:
+  struct QueuedMessage {
+    std::string channel;
+    std::vector<uint8_t> data;
+  };
   [[noreturn]] void throw_runaway();
   void check_connected() const;
+  void deliver_queued();
+  std::shared_ptr<const std::vector<BusSubscriber*>> route(const std::string& channel);
   std::string url_, origin_;
   bool in_process_ = true, tcpq_ = false;
-  lcm_t* lcm_ = nullptr;
+  lcm_t* lcm_ = nullptr;  // none for memq://
   std::vector<std::unique_ptr<BusSubscriber>> subscribers_;
+  std::deque<QueuedMessage> queue_;                                       // memq://
+  std::unordered_map<std::string, std::shared_ptr<const std::vector<BusSubscriber*>>> routes_;  // memq://
+  std::vector<std::vector<uint8_t>> spare_;  // memq://: delivered messages' buffers, used again
   std::vector<uint8_t> buffer_;
   std::unique_ptr<LcmLogWriter> recorder_;
   uint64_t published_ = 0;
