@@ -44,6 +44,26 @@ TEST(Bus, MessagesPublishedWhileDrainingAreDeliveredInTheSameDrain) {
   EXPECT_EQ(got, (std::vector<std::string>{"A", "A", "B", "B"}));
 }
 
+TEST(Bus, MemqHandsAMessageToItsSubscribersInTheOrderTheySubscribed) {
+  Bus bus("memq://");
+  std::vector<std::string> got;
+  bus.subscribe("A", [&](const uint8_t*, std::size_t) {
+    got.push_back("first");
+    // Subscribed while A's message is delivered: hears the next one only.
+    if (got.size() == 1) bus.subscribe("A", [&](const uint8_t*, std::size_t) { got.push_back("late"); });
+  });
+  bus.subscribe_all([&](const std::string& c, const uint8_t*, std::size_t) { got.push_back("all " + c); });
+  bus.subscribe("A", [&](const uint8_t*, std::size_t) { got.push_back("third"); });
+  bus.subscribe("A.B", [&](const uint8_t*, std::size_t) { got.push_back("A.B"); });  // a name, not a pattern
+  uint8_t x = 0;
+  bus.publish("A", &x, 1);
+  bus.publish("AxB", &x, 1);
+  bus.publish("A", &x, 1);
+  EXPECT_EQ(bus.drain(), 3u);
+  EXPECT_EQ(got, (std::vector<std::string>{"first", "all A", "third", "all AxB", "first", "all A", "third", "late"}));
+  EXPECT_EQ(bus.messages_delivered(), 3u);
+}
+
 TEST(Bus, TypedRoundTripAndCountCheck) {
   Bus bus("memq://");
   msgs::laser_scan_t got{};
