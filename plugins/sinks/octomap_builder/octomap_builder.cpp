@@ -14,6 +14,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "leaf_walk.hpp"
 #include "scan_cells.hpp"
 #include "wallslam/canvas/figure.hpp"
 #include "wallslam/geometry/tilt.hpp"
@@ -130,9 +131,15 @@ class OctomapBuilder : public Node {
   // (viridis: dark blue to yellow, readable without colour vision), with
   // the colour bar of the heights in the bottom band.
   bool write_height_png(const std::string& file) const {
-    double x0, y0, z0, x1, y1, z1;
-    tree_.getMetricMin(x0, y0, z0);
-    tree_.getMetricMax(x1, y1, z1);
+    // One walk over the leaves: the box of all of them, the occupied ones.
+    LeafBounds box = empty_bounds();
+    std::vector<OcTreeLeaf> occupied;
+    for_each_leaf(tree_, [&](const OcTreeLeaf& leaf) {
+      add_leaf(box, leaf);
+      if (tree_.isNodeOccupied(leaf.node)) occupied.push_back(leaf);
+    });
+    const double x0 = box.min[0], y0 = box.min[1], z0 = box.min[2];
+    const double x1 = box.max[0], y1 = box.max[1], z1 = box.max[2];
     canvas::Figure f("OctoMap: top of the occupied cells", ctx_.run_label());
     f.set_scale(ctx_.params().get_double("px_per_m"));
     f.set_extent(x0 - 1, y0 - 1, x1 + 1, y1 + 1);
@@ -141,11 +148,10 @@ class OctomapBuilder : public Node {
     const int w = std::clamp(static_cast<int>(std::ceil((x1 - x0) * k)), 1, 6000);
     const int h = std::clamp(static_cast<int>(std::ceil((y1 - y0) * k)), 1, 6000);
     cv::Mat top(h, w, CV_32F, cv::Scalar(-1e9));
-    for (auto it = tree_.begin_leafs(), end = tree_.end_leafs(); it != end; ++it) {
-      if (!tree_.isNodeOccupied(*it)) continue;
-      const int c = std::clamp(static_cast<int>((it.getX() - x0) / (x1 - x0) * w), 0, w - 1);
-      const int r = std::clamp(static_cast<int>((y1 - it.getY()) / (y1 - y0) * h), 0, h - 1);
-      top.at<float>(r, c) = std::max(top.at<float>(r, c), static_cast<float>(it.getZ()));
+    for (const OcTreeLeaf& leaf : occupied) {
+      const int c = std::clamp(static_cast<int>((leaf.x - x0) / (x1 - x0) * w), 0, w - 1);
+      const int r = std::clamp(static_cast<int>((y1 - leaf.y) / (y1 - y0) * h), 0, h - 1);
+      top.at<float>(r, c) = std::max(top.at<float>(r, c), static_cast<float>(leaf.z));
     }
     cv::Mat scaled(h, w, CV_8U, cv::Scalar(0)), mask = top > -1e8;
     const double span = std::max(1e-6, z1 - z0);
