@@ -13,6 +13,7 @@
 #include "decision_machine.hpp"
 #include "edge_frame.hpp"
 #include "explore_graph.hpp"
+#include "choice_view.hpp"
 #include "fat_scan.hpp"
 #include "frontiers.hpp"
 #include "obstacle_memory.hpp"
@@ -392,6 +393,19 @@ TEST(OccupancyGrid, BeamsClearFreeSpaceAndMarkWhatTheyHit) {
   EXPECT_FALSE(g.line_clear({0, 0}, {-15, 0}, 0.6));
 }
 
+TEST(OccupancyGrid, NotesWhatTheBeamsLookedAtUpToTheSeenRange) {
+  GridOptions o;
+  o.free_range = 5;
+  o.seen_range = 8;
+  OccupancyGrid g({-20, -20, 20, 20}, o);
+  g.insert(box_scan({0, 0}));
+  EXPECT_TRUE(g.seen_at({7, 0}));                             // not cleared (beyond 5 m), but looked at
+  EXPECT_EQ(g.state_at({7, 0}), OccupancyGrid::kUnknown);
+  EXPECT_FALSE(g.seen_at({9, 0}));                            // beyond 8 m
+  EXPECT_FALSE(g.seen_at({0, -15}));                          // behind a wall
+  EXPECT_FALSE(OccupancyGrid({-20, -20, 20, 20}).seen_at({0, 0}));  // seen_range 0: nothing noted
+}
+
 TEST(OccupancyGrid, BeamsClearNoFurtherThanTheFreeRange) {
   GridOptions o;
   o.free_range = 5;
@@ -400,6 +414,69 @@ TEST(OccupancyGrid, BeamsClearNoFurtherThanTheFreeRange) {
   EXPECT_EQ(g.state_at({4, 0}), OccupancyGrid::kFree);
   EXPECT_EQ(g.state_at({7, 0}), OccupancyGrid::kUnknown);
   EXPECT_EQ(g.state_at({-9.9, 0}), OccupancyGrid::kUnknown);  // the wall is beyond it: not marked either
+}
+
+TEST(ChoiceView, AChoiceInsideWhatTheBeamsSawShowsNothingNewOneThroughTheOpeningDoes) {
+  GridOptions o;
+  o.seen_range = 12;
+  OccupancyGrid g({-20, -20, 20, 20}, o);
+  g.insert(box_scan({0, 0}));
+  const Region region{-20, -20, 20, 20};
+  // West across the box to 2 m short of its wall: all of it seen.
+  const auto open = open_unknown(g);
+  EXPECT_EQ(choice_view(g, open, region, {0, 0}, choice_towards({0, 0}, 180, 7), 2).unknown, 0);
+  // East out through the opening, beyond the 12 m the beams looked.
+  const ChoiceView east = choice_view(g, open, region, {0, 0}, choice_towards({0, 0}, 0, 18), 6);
+  EXPECT_GT(east.unknown, east.cells / 3);
+  // Cells outside the region do not count: a choice wholly outside it has nothing to show.
+  EXPECT_EQ(choice_view(g, open, Region{-1, -1, 1, 1}, {5, 5}, choice_towards({5, 5}, 0, 4), 1).cells, 0);
+}
+
+TEST(ChoiceView, TheInsideOfABuildingSeenAllRoundIsNotGroundLeftToSee) {
+  GridOptions o;
+  o.seen_range = 20;
+  OccupancyGrid g({-20, -20, 20, 20}, o);
+  // A 4 m box, seen from all four sides by beams that end on its walls.
+  std::vector<Beam> beams;
+  for (double t = -1.9; t < 2; t += 0.25) {
+    beams.push_back({{-10, t}, {-2, t}, true});
+    beams.push_back({{10, t}, {2, t}, true});
+    beams.push_back({{t, -10}, {t, -2}, true});
+    beams.push_back({{t, 10}, {t, 2}, true});
+  }
+  g.insert(beams);
+  const auto open = open_unknown(g);
+  const auto at = [&](const Vec2& p) {
+    const Eigen::Vector2i c = g.cell(p);
+    return open[static_cast<std::size_t>(g.index(c.x(), c.y()))];
+  };
+  EXPECT_FALSE(g.seen_at({0, 0}));
+  EXPECT_EQ(at({0, 0}), 0);   // inside: not looked at, and nowhere to go
+  EXPECT_EQ(at({0, 15}), 1);  // beyond the beams' starts: open ground not looked at yet
+  EXPECT_EQ(at({0, 6}), 0);   // looked at
+}
+
+TEST(ChoiceView, AWallSeenOnlyFromAfarIsStillToBeSeenFromNear) {
+  GridOptions o;
+  o.free_range = 5;
+  o.seen_range = 12;
+  OccupancyGrid g({-20, -20, 20, 20}, o);
+  g.insert(box_scan({0, 0}));  // every wall 10 m off: beyond the free range
+  const Region region{-20, -20, 20, 20};
+  const Choice west = choice_towards({0, 0}, 180, 8);
+  EXPECT_GT(choice_view(g, open_unknown(g), region, {0, 0}, west, 2).far_obstacles, 0);
+  g.insert(box_scan({-6, 0}));  // 4 m from the west wall
+  EXPECT_EQ(choice_view(g, open_unknown(g), region, {0, 0}, west, 2).far_obstacles, 0);
+}
+
+TEST(ExploreGraph, ChoicesTheTestCallsSeenClose) {
+  ExploreGraph g;
+  const int a = g.visit({0, 0}, {choice_towards({0, 0}, 0, 20), choice_towards({0, 0}, 90, 20, Turn::Left)}, -1);
+  EXPECT_EQ(g.close_seen([](const Vec2&, const Choice& c) { return std::abs(c.bearing) < 0.1; }), 1);
+  EXPECT_FALSE(g.node(a).choices[0].open);
+  EXPECT_TRUE(g.node(a).choices[1].open);
+  EXPECT_EQ(g.close_seen([](const Vec2&, const Choice&) { return false; }), 0);
+  EXPECT_EQ(g.open_choices(), 1);
 }
 
 TEST(FrontierSearch, FindsTheWayOutOfTheBoxAndAPathToIt) {

@@ -38,6 +38,7 @@ SurroundingsOptions surroundings_options(const ExploreParams& p, const core::Rob
                  std::min(r[3] + pad, limit)};
   s.grid.resolution = p.grid_resolution;
   s.grid.free_range = p.free_range;
+  s.grid.seen_range = p.seen_range;
   s.laser_range = robot.laser.range_max;
   s.sonar_range = robot.sonar.range_max;
   s.body_reach = 0.5 * std::hypot(robot.base.length, robot.base.width) + 0.1;

@@ -11,6 +11,25 @@ OccupancyGrid::OccupancyGrid(const Region& area, GridOptions o) : o_(o), x0_(are
   logodds_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), 0.0f);
   hits_.assign(logodds_.size(), 0);
   driven_.assign(logodds_.size(), false);
+  if (o_.seen_range > 0) {
+    seen_.assign(logodds_.size(), false);
+    far_hits_.assign(logodds_.size(), false);
+  }
+}
+
+void OccupancyGrid::note_seen(const Beam& b) {
+  const double len = (b.to - b.from).norm();
+  const double reach = std::min(len, o_.seen_range);
+  const int steps = std::max(1, static_cast<int>(std::ceil(reach / (0.5 * o_.resolution))));
+  const Vec2 u = len > 0 ? Vec2((b.to - b.from) / len) : Vec2::Zero();
+  for (int k = 0; k <= steps; ++k) {
+    const Eigen::Vector2i c = cell(b.from + u * (reach * k / steps));
+    if (inside(c.x(), c.y())) seen_[static_cast<std::size_t>(index(c.x(), c.y()))] = true;
+  }
+  if (b.hit && len > o_.free_range && len <= o_.seen_range) {
+    const Eigen::Vector2i c = cell(b.to);
+    if (inside(c.x(), c.y())) far_hits_[static_cast<std::size_t>(index(c.x(), c.y()))] = true;
+  }
 }
 
 void OccupancyGrid::mark_driven(const Vec2& p) {
@@ -37,6 +56,7 @@ void OccupancyGrid::add(int cx, int cy, double delta, bool hit) {
 
 void OccupancyGrid::insert(const std::vector<Beam>& beams) {
   for (const Beam& b : beams) {
+    if (!seen_.empty()) note_seen(b);
     Vec2 to = b.to;
     bool hit = b.hit;
     const double len = (to - b.from).norm();

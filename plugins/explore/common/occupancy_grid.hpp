@@ -23,6 +23,7 @@ struct GridOptions {
   double occupied_above = 0.6;  // log-odds: occupied
   double free_below = -0.6;     // log-odds: free
   int sticky_hits = 3;          // a cell hit this often stays occupied (beams grazing a wall do not erase it)
+  double seen_range = 0;        // m along each beam noted as seen (0: none noted)
 };
 
 struct Beam {
@@ -54,17 +55,40 @@ class OccupancyGrid {
   // back up to where the robot came from.
   void mark_driven(const Vec2& p);
   bool driven(int cx, int cy) const { return inside(cx, cy) && driven_[static_cast<std::size_t>(index(cx, cy))]; }
+  // Whether a beam has passed or ended in the cell within seen_range of the
+  // laser: whatever the log-odds say, the laser has looked there.
+  bool seen(int cx, int cy) const {
+    return !seen_.empty() && inside(cx, cy) && seen_[static_cast<std::size_t>(index(cx, cy))];
+  }
+  // Seen, and no beam ever ended on something there: open ground looked at.
+  bool seen_open(int cx, int cy) const {
+    return seen(cx, cy) && hits_[static_cast<std::size_t>(index(cx, cy))] == 0 &&
+           !far_hits_[static_cast<std::size_t>(index(cx, cy))];
+  }
+  // Whether a beam ended on something in the cell from beyond free_range
+  // (within seen_range) and no beam from nearer has: an obstacle only seen
+  // from afar, whose walls would not be mapped from there.
+  bool seen_only_from_afar(int cx, int cy) const {
+    return !far_hits_.empty() && inside(cx, cy) && far_hits_[static_cast<std::size_t>(index(cx, cy))] &&
+           hits_[static_cast<std::size_t>(index(cx, cy))] == 0;
+  }
+  bool seen_at(const Vec2& p) const {
+    const Eigen::Vector2i c = cell(p);
+    return seen(c.x(), c.y());
+  }
   // Cells known free / occupied (for reports).
   int count(State s) const;
 
  private:
   void add(int cx, int cy, double delta, bool hit);
+  void note_seen(const Beam& b);
   GridOptions o_;
   double x0_, y0_;
   int nx_, ny_;
   std::vector<float> logodds_;
   std::vector<uint8_t> hits_;
   std::vector<bool> driven_;
+  std::vector<bool> seen_, far_hits_;
 };
 
 }  // namespace wallslam::explore

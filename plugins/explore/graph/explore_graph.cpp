@@ -39,6 +39,17 @@ void ExploreGraph::take(int node, std::size_t choice) {
   nodes_[static_cast<std::size_t>(node)].choices.at(choice).open = false;
 }
 
+int ExploreGraph::close_seen(const std::function<bool(const Vec2&, const Choice&)>& seen) {
+  int closed = 0;
+  for (GraphNode& n : nodes_)
+    for (GraphChoice& g : n.choices)
+      if (g.open && seen(n.at, g.choice)) {
+        g.open = false;
+        ++closed;
+      }
+  return closed;
+}
+
 void ExploreGraph::link(int a, int b) {
   auto& na = nodes_[static_cast<std::size_t>(a)].neighbours;
   if (std::find(na.begin(), na.end(), b) != na.end()) return;

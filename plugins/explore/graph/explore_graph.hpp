@@ -3,10 +3,12 @@
 // decision points are nodes, driven edges are edges, and every node keeps
 // the choices it had that nobody has followed yet. A choice is closed when
 // it is taken, when it leads to a place already known (towards a node
-// within its length), or when it runs along an edge already driven. Plans
+// within its length, or where the laser has already seen everything: the
+// caller's test), or when it runs along an edge already driven. Plans
 // go through the graph to the nearest node that still has an open choice.
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -42,6 +44,9 @@ class ExploreGraph {
   int visit(const Vec2& at, const std::vector<Choice>& choices, int from);
   // Marks a node's choice taken.
   void take(int node, std::size_t choice);
+  // Closes every open choice that `seen(node position, choice)` says leads
+  // only where the robot has already seen all there is; returns how many.
+  int close_seen(const std::function<bool(const Vec2&, const Choice&)>& seen);
   // The node with an open choice nearest to `from` through the graph, or
   // none; ties go to the lower index.
   std::optional<int> nearest_open(int from) const;

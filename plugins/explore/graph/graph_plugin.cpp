@@ -4,6 +4,7 @@
 #include "edge_travel.hpp"
 #include "explore_graph.hpp"
 #include "explore_node.hpp"
+#include "choice_view.hpp"
 #include "wallslam/registry.hpp"
 
 namespace wallslam::explore {
@@ -18,13 +19,23 @@ class GraphExplorer : public Strategy {
     EdgeTravel::add_params(s);
     s.param("merge_radius", 4.0, "m", "A decision this close to a known node is that node").range(0.5, 100);
     s.param("known_radius", 6.0, "m", "A choice ending this close to a known node leads somewhere known").range(0, 100);
+    s.param("seen_radius", 20.0, "m",
+            "A choice whose corridor, and the ground within this of its end, the laser has already looked at "
+            "(all but `unseen_share` of it), with little there seen only from beyond `free_range` (`far_share`), "
+            "leads nowhere new (0: off)")
+        .range(0, 100);
+    s.param("unseen_share", 0.1, "", "Share of those cells that may not be looked at yet (open ground beyond)").range(0, 1);
+    s.param("far_share", 0.02, "", "Share of them that may hold obstacles seen only from afar").range(0, 1);
     return s;
   }
 
   explicit GraphExplorer(ExplorerParts& parts)
       : parts_(parts),
         travel_(parts, EdgeTravel::gap_options(parts.context.params())),
-        graph_(graph_options(parts.context.params())) {}
+        graph_(graph_options(parts.context.params())),
+        seen_radius_(parts.context.params().get_double("seen_radius")),
+        unknown_share_(parts.context.params().get_double("unseen_share")),
+        far_share_(parts.context.params().get_double("far_share")) {}
 
  private:
   static GraphOptions graph_options(const core::Params& p) {
@@ -39,7 +50,22 @@ class GraphExplorer : public Strategy {
     EdgeTravel::Step s = travel_.step(pose);
     if (!s.deciding) return s.action;
     node_ = graph_.visit(pose.position(), s.choices, node_);
+    close_seen_choices();
     return choose(pose);
+  }
+
+  // Choices that would show nothing new: the laser has looked along their
+  // corridor and around where they end, and from near enough at whatever
+  // stands there.
+  void close_seen_choices() {
+    if (seen_radius_ <= 0) return;
+    const OccupancyGrid& grid = parts_.surroundings.grid();
+    const std::vector<uint8_t> open = open_unknown(grid);
+    const int closed = graph_.close_seen([&](const Vec2& from, const Choice& c) {
+      const ChoiceView v = choice_view(grid, open, parts_.region, from, c, seen_radius_);
+      return v.unknown <= unknown_share_ * v.cells && v.far_obstacles <= far_share_ * v.cells;
+    });
+    if (closed > 0) parts_.context.metrics().count("choices_seen", closed);
   }
 
   // Here if this node has an open choice, else the nearest node that has.
@@ -123,6 +149,7 @@ class GraphExplorer : public Strategy {
   ExplorerParts& parts_;
   EdgeTravel travel_;
   ExploreGraph graph_;
+  double seen_radius_, unknown_share_, far_share_;
   int node_ = -1;      // the node the robot was last at
   int target_ = -1;    // the node it is driving to through the graph
   std::vector<int> route_;
