@@ -18,7 +18,7 @@ file(GLOB UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(wallslam_unit_tests ${UNIT_TESTS})
 target_link_libraries(wallslam_unit_tests PRIVATE wallslam_test_support wallslam::mrpt wallslam::sim
   wallslam::dead_reckoning wallslam::scan_matching wallslam::walls wallslam::endpoints wallslam::ekf wallslam::cekf wallslam::explore
-  wallslam_decision_machine wallslam_explore_graph wallslam::carmen wallslam::canvas wallslam::sources_common wallslam_octomap_cells
+  wallslam_decision_machine wallslam_explore_graph wallslam::carmen wallslam::canvas wallslam::sources_common wallslam_octomap_cells wallslam_pose_consistency
   GTest::gtest_main GTest::gmock yaml-cpp wallslam_mutator)
 add_dependencies(wallslam_unit_tests wallslam)
 gtest_discover_tests(wallslam_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

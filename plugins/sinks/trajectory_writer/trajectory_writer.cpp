@@ -13,6 +13,7 @@
 #include "wallslam/geometry/pose2.hpp"
 #include "wallslam/io/atomic_file.hpp"
 #include "wallslam/io/tum.hpp"
+#include "pose_consistency.hpp"
 #include "wallslam/registry.hpp"
 
 namespace wallslam::sinks {
@@ -74,6 +75,10 @@ class TrajectoryWriter : public Node {
       dense_ = p.get_bool("dense") && ctx.subscribes("odometry");
       corrected_ = ctx.subscribes("corrections");
       ctx.subscribe<msgs::pose_t>("pose", [this](const msgs::pose_t& m) {
+        // The filter's estimate as it was then, before any later smoothing.
+        Eigen::Matrix3d cov;
+        cov << m.cov[0], m.cov[1], m.cov[2], m.cov[3], m.cov[4], m.cov[5], m.cov[6], m.cov[7], m.cov[8];
+        consistency_.add_estimate(m.utime, {m.x, m.y, m.theta}, cov);
         if (corrected_) held_.emplace_back(m);
         else on_pose(m);
       });
@@ -94,6 +99,7 @@ class TrajectoryWriter : public Node {
       ctx.subscribe<msgs::ground_truth_t>("ground_truth", [this](const msgs::ground_truth_t& m) {
         truth_->write(io::StampedPose::from_euler(utime_to_seconds(m.utime), m.x, m.y, m.z, m.yaw,
                                                   m.pitch, m.roll));
+        consistency_.add_truth(m.utime, {m.x, m.y, m.yaw});
       });
     }
   }
@@ -121,9 +127,22 @@ class TrajectoryWriter : public Node {
     if (pose_) ctx_.metrics().count("poses", pose_->count());
     if (odometry_) ctx_.metrics().count("odometry_poses", odometry_->count());
     if (truth_) ctx_.metrics().count("ground_truth_poses", truth_->count());
+    report_consistency();
   }
 
  private:
+  void report_consistency() {
+    const ConsistencyReport r = consistency_.report();
+    auto& m = ctx_.metrics();
+    if (r.frames_differ) m.count("nees_frames_differ", 1);
+    if (r.poses == 0) return;
+    m.count("nees_poses", r.poses);
+    m.set("pose_nees_mean", r.nees);
+    m.set("pose_nees_position_mean", r.position_nees);
+    m.set("pose_nees_heading_mean", r.heading_nees);
+    m.set("pose_nees_within_95", r.within_95);
+  }
+
   void on_pose(const msgs::pose_t& m) {
     if (dense_) flush_dense_before(m.utime);
     pose_->write(io::StampedPose::from_euler(utime_to_seconds(m.utime), m.x, m.y, 0.0, m.theta, m.pitch, m.roll));
@@ -176,6 +195,7 @@ class TrajectoryWriter : public Node {
   }
 
   NodeContext& ctx_;
+  PoseConsistency consistency_;
   bool dense_ = false, corrected_ = false;
   std::vector<std::variant<msgs::pose_t, msgs::odometry_t>> held_;
   std::unordered_map<int64_t, msgs::pose_t> corrections_;  // by time: the last correction of each
