@@ -120,7 +120,7 @@ void WallSlam::square_up(const MapWall& w) {
   Eigen::MatrixXd r(1, 1);
   r(0, 0) = std::pow(geometry::deg2rad(options_.right_angle_sigma_deg), 2);
   const Eigen::MatrixXd s = backend_->innovation_cov(ids, h, r);
-  if (nu(0) * nu(0) / s(0, 0) > options_.bearing_gate_chi2) {
+  if (nu(0) * nu(0) / s(0, 0) > options_.right_angle_gate_chi2) {
     ++stats_.right_angle_rejections;
     trace('r', w.id, nu, s, false);
     return;
@@ -153,12 +153,12 @@ void WallSlam::square_observation(const Observation& o) {
   Eigen::MatrixXd r(1, 1);
   r(0, 0) = std::pow(geometry::deg2rad(options_.right_angle_sigma_deg), 2) + o.r(1, 1);
   Eigen::MatrixXd s = backend_->innovation_cov(ids, h, r);
-  if (nu(0) * nu(0) / s(0, 0) > options_.bearing_gate_chi2) {
+  if (nu(0) * nu(0) / s(0, 0) > options_.right_angle_gate_chi2) {
     ++stats_.right_angle_rejections;
     trace('r', -1, nu, s, false);
     if (!doubt_heading(square_line(seen.angle, b.angle, (q0 + q1) / 2), nu(0))) return;
     s = backend_->innovation_cov(ids, h, r);
-    if (nu(0) * nu(0) / s(0, 0) > options_.bearing_gate_chi2) return;
+    if (nu(0) * nu(0) / s(0, 0) > options_.right_angle_gate_chi2) return;
   }
   const bool accepted = backend_->update(ids, nu, h, r);
   if (accepted) ++stats_.right_angle_headings;

@@ -88,6 +88,10 @@ const core::ParamTable<WallSlamOptions>& wall_slam_params() {
           .range(0, 45)
           .add("right_angle_sigma_deg", &O::right_angle_sigma_deg, "deg", "Sigma of that right-angle measurement")
           .range(0.01, 45)
+          .add("right_angle_gate_chi2", &O::right_angle_gate_chi2, "",
+               "Right angles: Mahalanobis gate (1 dof; 10.8 = 99.9 %): a wall further off square than this, given "
+               "the uncertainty of its angle and of the heading, is not measured as square")
+          .range(0.01, 1000)
           .add("right_angle_min_length", &O::right_angle_min_length, "m",
                "Walls shorter than this are neither the axis nor squared to it")
           .range(0, 1000)

@@ -104,6 +104,7 @@ struct WallSlamOptions {
   // known wall would otherwise keep.
   double right_angle_tolerance_deg = 5.0;
   double right_angle_sigma_deg = 0.5;
+  double right_angle_gate_chi2 = 10.8;  // 1 dof: a right angle further off than this is no right angle
   double right_angle_min_length = 3.0;  // m: walls shorter than this are neither axis nor squared
   // Walls seen but not (yet) in the map measure the heading against the
   // axes the same way, once per tracked line.
