@@ -51,7 +51,7 @@ struct BusSubscriber {
   Bus::AnyHandler any;
   std::string channel;  // exact name; empty with `any`: every channel
 
-  bool hears(const std::string& c) const { return any ? true : channel == c; }
+  bool hears(const std::string& c) const { return static_cast<bool>(any) || channel == c; }
   void deliver(const char* c, const uint8_t* data, std::size_t size) const {
     if (handler) handler(data, size);
     if (any) any(c, data, size);

@@ -6,8 +6,8 @@
 // step, so a run is deterministic. The bus keeps that queue itself, first in
 // first out across channels, each message handed to its channel's
 // subscribers in the order they subscribed (as LCM's memq provider does; that
-// provider also writes, selects and reads a pipe for every message, a
-// quarter of a second of syscalls on a 20-minute drive). udpm:// and tcpq://
+// provider also writes, selects and reads a pipe for every message: half a
+// million system calls on the 23-minute mock town drive). udpm:// and tcpq://
 // are LCM's, and carry the same channels between processes (see runner.hpp
 // for how a split run is coordinated).
 

@@ -28,7 +28,7 @@ Region region_of(const ExploreParams& p, const std::string& node) {
   return region;
 }
 
-SurroundingsOptions surroundings_options(const ExploreParams& p, const core::RobotModel& robot) {
+SurroundingsOptions surroundings_options(const ExploreParams& p, const core::Params& raw, const core::RobotModel& robot) {
   SurroundingsOptions s;
   // The grid covers the region (and a little around it, for walls on its
   // edge), but never more than a kilometre square.
@@ -38,7 +38,10 @@ SurroundingsOptions surroundings_options(const ExploreParams& p, const core::Rob
                  std::min(r[3] + pad, limit)};
   s.grid.resolution = p.grid_resolution;
   s.grid.free_range = p.free_range;
-  s.grid.seen_range = p.seen_range;
+  // Only an explorer that asks for them (its own `seen_range` parameter)
+  // has the grid note the cells its beams looked at: a pass along every
+  // beam that the others would pay for nothing.
+  s.grid.seen_range = raw.has("seen_range") ? raw.get_double("seen_range") : 0.0;
   s.laser_range = robot.laser.range_max;
   s.sonar_range = robot.sonar.range_max;
   s.body_reach = 0.5 * std::hypot(robot.base.length, robot.base.width) + 0.1;
@@ -98,7 +101,7 @@ ExploreNode::ExploreNode(core::NodeContext& ctx, const StrategyFactory& make_str
       region_(region_of(params_, ctx.name())),
       choice_options_(choice_options(params_)),
       planner_options_(planner_options(params_)),
-      surroundings_(surroundings_options(params_, ctx.robot())),
+      surroundings_(surroundings_options(params_, ctx.params(), ctx.robot())),
       motion_(motion_options(params_, ctx.robot()), surroundings_),
       home_(way_home_options(params_, planner_options_), surroundings_, motion_, ctx.metrics()),
       parts_{ctx,      region_, choice_options_, planner_options_, params_.goal_radius, surroundings_, motion_, home_,

@@ -38,10 +38,6 @@ const core::ParamTable<ExploreParams>& explore_params() {
           .range(0.2, 100)
           .add("grid_resolution", &P::grid_resolution, "m", "Cell size of the occupancy grid of what the laser saw")
           .range(0.1, 5)
-          .add("seen_range", &P::seen_range, "m",
-               "How far along each beam the grid notes what the laser has seen (any return, the ground, or nothing "
-               "at all): what the graph explorer's choices could still show")
-          .range(0, 200)
           .add("free_range", &P::free_range, "m",
                "Beams clear grid cells at most this far (about the range at which walls get mapped)")
           .range(1, 200)

@@ -26,7 +26,6 @@ struct ExploreParams {
   double home_radius = 1;     // m
   double grid_resolution = 0.5;  // m
   double free_range = 10;     // m
-  double seen_range = 25;     // m
   double inflation = 0.6;     // m
   double ground_clearance = 0.15;  // m
 };

@@ -19,6 +19,10 @@ class GraphExplorer : public Strategy {
     EdgeTravel::add_params(s);
     s.param("merge_radius", 4.0, "m", "A decision this close to a known node is that node").range(0.5, 100);
     s.param("known_radius", 6.0, "m", "A choice ending this close to a known node leads somewhere known").range(0, 100);
+    s.param("seen_range", 25.0, "m",
+            "How far along each beam the occupancy grid notes what the laser looked at (a return, the ground, or "
+            "nothing at all): what the choices could still show")
+        .range(0, 200);
     s.param("seen_radius", 20.0, "m",
             "A choice whose corridor, and the ground within this of its end, the laser has already looked at "
             "(all but `unseen_share` of it), with little there seen only from beyond `free_range` (`far_share`), "
