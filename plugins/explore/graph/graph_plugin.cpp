@@ -21,7 +21,7 @@ class GraphExplorer : public Strategy {
     s.param("known_radius", 6.0, "m", "A choice ending this close to a known node leads somewhere known").range(0, 100);
     s.param("seen_range", 25.0, "m",
             "How far along each beam the occupancy grid notes what the laser looked at (a return, the ground, or "
-            "nothing at all): what the choices could still show")
+            "nothing at all): what the choices could still show (0: not noted, and choices never close for it)")
         .range(0, 200);
     s.param("seen_radius", 20.0, "m",
             "A choice whose corridor, and the ground within this of its end, the laser has already looked at "
@@ -37,8 +37,9 @@ class GraphExplorer : public Strategy {
       : parts_(parts),
         travel_(parts, EdgeTravel::gap_options(parts.context.params())),
         graph_(graph_options(parts.context.params())),
+        seen_range_(parts.context.params().get_double("seen_range")),
         seen_radius_(parts.context.params().get_double("seen_radius")),
-        unknown_share_(parts.context.params().get_double("unseen_share")),
+        unseen_share_(parts.context.params().get_double("unseen_share")),
         far_share_(parts.context.params().get_double("far_share")) {}
 
  private:
@@ -62,12 +63,13 @@ class GraphExplorer : public Strategy {
   // corridor and around where they end, and from near enough at whatever
   // stands there.
   void close_seen_choices() {
-    if (seen_radius_ <= 0) return;
+    // Without the grid's note of what was looked at, nothing is known seen.
+    if (seen_radius_ <= 0 || seen_range_ <= 0) return;
     const OccupancyGrid& grid = parts_.surroundings.grid();
     const std::vector<uint8_t> open = open_unknown(grid);
     const int closed = graph_.close_seen([&](const Vec2& from, const Choice& c) {
       const ChoiceView v = choice_view(grid, open, parts_.region, from, c, seen_radius_);
-      return v.unknown <= unknown_share_ * v.cells && v.far_obstacles <= far_share_ * v.cells;
+      return v.unknown <= unseen_share_ * v.cells && v.far_obstacles <= far_share_ * v.cells;
     });
     if (closed > 0) parts_.context.metrics().count("choices_seen", closed);
   }
@@ -153,7 +155,7 @@ class GraphExplorer : public Strategy {
   ExplorerParts& parts_;
   EdgeTravel travel_;
   ExploreGraph graph_;
-  double seen_radius_, unknown_share_, far_share_;
+  double seen_range_, seen_radius_, unseen_share_, far_share_;
   int node_ = -1;      // the node the robot was last at
   int target_ = -1;    // the node it is driving to through the graph
   std::vector<int> route_;
