@@ -10,7 +10,6 @@
 #include "leaf_walk.hpp"
 
 using wallslam::sinks::add_leaf;
-using wallslam::sinks::empty_bounds;
 using wallslam::sinks::for_each_leaf;
 using wallslam::sinks::LeafBounds;
 using wallslam::sinks::OcTreeLeaf;
@@ -60,7 +59,7 @@ TEST(LeafWalk, GivesTheLeafIteratorsLeavesInItsOrder) {
 
 TEST(LeafWalk, BoundsAreTheTreesMetricMinAndMax) {
   const octomap::OcTree tree = random_tree();
-  LeafBounds box = empty_bounds();
+  LeafBounds box;
   for_each_leaf(tree, [&](const OcTreeLeaf& leaf) { add_leaf(box, leaf); });
   double min[3], max[3];
   tree.getMetricMin(min[0], min[1], min[2]);

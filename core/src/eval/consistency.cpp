@@ -106,6 +106,14 @@ std::vector<PoseWithCovariance> read_pose_covariances(const std::filesystem::pat
   return out;
 }
 
+std::optional<PoseNees> nees_of(const Eigen::Vector3d& error, const Eigen::Matrix3d& cov) {
+  const Eigen::LLT<Eigen::Matrix3d> llt(cov);
+  if (llt.info() != Eigen::Success || cov.diagonal().minCoeff() < 1e-12) return std::nullopt;
+  const Eigen::Vector2d position = error.head<2>();
+  return PoseNees{error.dot(llt.solve(error)), position.dot(cov.topLeftCorner<2, 2>().llt().solve(position)),
+                  error.z() * error.z() / cov(2, 2)};
+}
+
 std::vector<double> pose_nees(const std::vector<PoseWithCovariance>& est, const std::vector<core::io::StampedPose>& gt,
                               double max_dt) {
   std::vector<double> nees;
@@ -113,10 +121,9 @@ std::vector<double> pose_nees(const std::vector<PoseWithCovariance>& est, const 
   for (const auto& e : est) {
     while (j + 1 < gt.size() && std::abs(gt[j + 1].t - e.t) <= std::abs(gt[j].t - e.t)) ++j;
     if (gt.empty() || std::abs(gt[j].t - e.t) > max_dt) continue;
-    const Eigen::LLT<Eigen::Matrix3d> llt(e.cov);
-    if (llt.info() != Eigen::Success || e.cov.diagonal().minCoeff() < 1e-12) continue;
-    Eigen::Vector3d err(e.pose.x() - gt[j].x, e.pose.y() - gt[j].y, geometry::angle_diff(e.pose.z(), gt[j].yaw()));
-    nees.push_back(err.dot(llt.solve(err)));
+    const Eigen::Vector3d err(e.pose.x() - gt[j].x, e.pose.y() - gt[j].y,
+                              geometry::angle_diff(e.pose.z(), gt[j].yaw()));
+    if (const auto n = nees_of(err, e.cov)) nees.push_back(n->pose);
   }
   return nees;
 }

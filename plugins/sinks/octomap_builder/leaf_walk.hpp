@@ -19,9 +19,10 @@ struct OcTreeLeaf {
 
 // The bounding box of every leaf, as OcTree's const getMetricMin/Max
 // compute it when the tree has changed since its last calcMinMax: centre
-// minus and plus half the size.
+// minus and plus half the size. Empty until a leaf is added.
 struct LeafBounds {
-  double min[3] = {0, 0, 0}, max[3] = {0, 0, 0};
+  static constexpr double kBig = std::numeric_limits<double>::max();
+  double min[3] = {kBig, kBig, kBig}, max[3] = {-kBig, -kBig, -kBig};
 };
 
 namespace detail {
@@ -53,16 +54,6 @@ void for_each_leaf(const octomap::OcTree& tree, Visit visit) {
   const unsigned max_val = 1u << (tree.getTreeDepth() - 1);
   const auto k = static_cast<octomap::key_type>(max_val);
   detail::walk_leaves(tree, root, octomap::OcTreeKey(k, k, k), 0, max_val, visit);
-}
-
-// Adds a leaf to bounds that started as `LeafBounds empty_bounds()`.
-inline LeafBounds empty_bounds() {
-  LeafBounds b;
-  for (int i = 0; i < 3; ++i) {
-    b.min[i] = std::numeric_limits<double>::max();
-    b.max[i] = -std::numeric_limits<double>::max();
-  }
-  return b;
 }
 
 inline void add_leaf(LeafBounds& b, const OcTreeLeaf& leaf) {

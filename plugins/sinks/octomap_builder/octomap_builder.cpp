@@ -132,7 +132,7 @@ class OctomapBuilder : public Node {
   // the colour bar of the heights in the bottom band.
   bool write_height_png(const std::string& file) const {
     // One walk over the leaves: the box of all of them, the occupied ones.
-    LeafBounds box = empty_bounds();
+    LeafBounds box;
     std::vector<OcTreeLeaf> occupied;
     for_each_leaf(tree_, [&](const OcTreeLeaf& leaf) {
       add_leaf(box, leaf);

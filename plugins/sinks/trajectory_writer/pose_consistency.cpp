@@ -1,14 +1,13 @@
 #include "pose_consistency.hpp"
 
-#include <Eigen/Cholesky>
 #include <cmath>
 
+#include "wallslam/eval/consistency.hpp"
 #include "wallslam/geometry/angles.hpp"
 
 namespace wallslam::sinks {
 
 namespace {
-constexpr double kChi2Dof3At95 = 7.815;
 constexpr int64_t kKeepUs = 60'000'000;  // true poses kept this long behind the newest estimate
 }  // namespace
 
@@ -30,14 +29,12 @@ void PoseConsistency::add_estimate(int64_t utime, const Eigen::Vector3d& pose, c
       return;
     }
   }
-  const Eigen::LDLT<Eigen::Matrix3d> ldlt(cov);
-  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || !(cov.diagonal().minCoeff() > 0)) return;
-  const double nees = e.dot(ldlt.solve(e));
-  const Eigen::Vector2d ep = e.head<2>();
-  sum_ += nees;
-  sum_position_ += ep.dot(cov.topLeftCorner<2, 2>().ldlt().solve(ep));
-  sum_heading_ += e.z() * e.z() / cov(2, 2);
-  within_ += nees <= kChi2Dof3At95;
+  const auto nees = eval::nees_of(e, cov);
+  if (!nees) return;
+  sum_ += nees->pose;
+  sum_position_ += nees->position;
+  sum_heading_ += nees->heading;
+  within_ += nees->pose <= bound_95_;
   ++n_;
 }
 

@@ -13,6 +13,8 @@
 
 #include <Eigen/Core>
 
+#include "wallslam/eval/consistency.hpp"
+
 namespace wallslam::sinks {
 
 struct ConsistencyReport {
@@ -35,6 +37,7 @@ class PoseConsistency {
  private:
   std::map<int64_t, Eigen::Vector3d> truth_;  // recent true poses by time
   bool started_ = false, frames_differ_ = false;
+  double bound_95_ = eval::chi2_quantile(0.95, 3);  // the 3-dof 95 % bound, about 7.81
   int64_t n_ = 0, within_ = 0;
   double sum_ = 0, sum_position_ = 0, sum_heading_ = 0;
 };

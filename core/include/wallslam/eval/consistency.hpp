@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "wallslam/io/tum.hpp"
@@ -43,6 +44,15 @@ struct PoseWithCovariance {
 // The CSV of trajectory_writer's covariance_file. Throws core::InputError
 // with the line of a malformed row.
 std::vector<PoseWithCovariance> read_pose_covariances(const std::filesystem::path& file);
+
+// NEES of one planar pose error (x, y, heading) under its covariance: of the
+// whole pose (3 dof), of the position alone (2) and of the heading alone
+// (1). Nothing for a covariance that is not positive definite or has a
+// variance below 1e-12 (the fixed first pose).
+struct PoseNees {
+  double pose = 0, position = 0, heading = 0;
+};
+std::optional<PoseNees> nees_of(const Eigen::Vector3d& error, const Eigen::Matrix3d& cov);
 
 // NEES of each estimate against the ground-truth pose within max_dt of it
 // (estimates with a singular covariance, e.g. the fixed first pose, are
